@@ -1,0 +1,248 @@
+#include "agents/timeline.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cassert>
+
+namespace gp {
+
+const char* phaseName(Phase p) {
+  switch (p) {
+    case Phase::World: return "world";
+    case Phase::Perception: return "perception";
+    case Phase::Attention: return "attention";
+    case Phase::Behaviour: return "behaviour";
+    case Phase::Motion: return "motion";
+    case Phase::Hands: return "hands";
+    case Phase::Record: return "record";
+    case Phase::Count: break;
+  }
+  return "?";
+}
+
+RandomStream Agent::random(std::string_view stream) const {
+  return RandomStream(timeline_, key_, nameKey(stream));
+}
+
+static size_t defaultBudget() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || size <= 0) return size_t{1} << 30;
+  return static_cast<size_t>(pages) * static_cast<size_t>(size) / 4;
+}
+
+Timeline::Timeline(const TimelineConfig& cfg)
+    : fps_(cfg.fps),
+      length_(cfg.length),
+      seed_(cfg.seed),
+      root_(*this, ""),
+      cache_(cfg.cacheBudgetBytes ? cfg.cacheBudgetBytes : defaultBudget(), cfg.checkpointInterval) {
+  if (!(cfg.fps > 0) || cfg.fps > 1000) throw Error("timeline: fps must be in (0, 1000], got " + std::to_string(cfg.fps));
+  if (cfg.length < 1) throw Error("timeline: the scene needs at least 1 frame, got " + std::to_string(cfg.length));
+  cache_.resize(length_);
+}
+
+Timeline::~Timeline() {
+  // Comms are destroyed with root_ (after agents); they must not call back into a dead host.
+  agents_.clear();
+  comms_.clear();
+}
+
+Agent& Timeline::addAgent(std::unique_ptr<Agent> agent) {
+  assert(!computing_ && "agents are added between frames");
+  if (findAgent(agent->name())) throw Error("an agent named '" + agent->name() + "' already exists");
+  agent->timeline_ = this;
+  agent->index_ = static_cast<uint32_t>(agents_.size());
+  agents_.push_back(std::move(agent));
+  structureChanged();
+  return *agents_.back();
+}
+
+void Timeline::removeAgent(Agent& agent) {
+  assert(!computing_);
+  auto it = std::find_if(agents_.begin(), agents_.end(), [&](const auto& p) { return p.get() == &agent; });
+  if (it == agents_.end()) return;
+  for (CommBase* c : comms_) c->unsubscribe(agent);
+  agents_.erase(it);
+  for (size_t i = 0; i < agents_.size(); ++i) agents_[i]->index_ = static_cast<uint32_t>(i);
+  structureChanged();
+}
+
+Agent* Timeline::findAgent(std::string_view name) const {
+  for (const auto& a : agents_)
+    if (a->name() == name) return a.get();
+  return nullptr;
+}
+
+void Timeline::setLength(int frames) {
+  if (frames < 1) throw Error("timeline: the scene needs at least 1 frame, got " + std::to_string(frames));
+  length_ = frames;
+  cache_.resize(frames);
+  if (validEnd_ > frames) validEnd_ = frames;
+  if (frame_ >= frames) {
+    frame_ = -1;
+    loadedValid_ = false;
+  }
+}
+
+void Timeline::setSeed(uint64_t seed) {
+  if (seed == seed_) return;
+  seed_ = seed;
+  invalidateFrom(0);
+}
+
+void Timeline::registerComm(CommBase& c) {
+  comms_.push_back(&c);
+  structureChanged();
+}
+
+void Timeline::unregisterComm(CommBase& c) {
+  comms_.erase(std::remove(comms_.begin(), comms_.end(), &c), comms_.end());
+  structureChanged();
+}
+
+void Timeline::structureChanged() {
+  listsDirty_ = true;
+  invalidateFrom(0);
+}
+
+void Timeline::rebuildLists() {
+  stateful_.clear();
+  beginFrame_.clear();
+  for (CommBase* c : comms_) {
+    if (c->stateful()) stateful_.push_back(c);
+    if (c->needsBeginFrame()) beginFrame_.push_back(c);
+  }
+  for (auto& v : byPhase_) v.clear();
+  for (const auto& a : agents_) byPhase_[static_cast<int>(a->phase())].push_back(a.get());
+  listsDirty_ = false;
+}
+
+void Timeline::invalidateFrom(int frame) {
+  if (frame < 0) frame = 0;
+  if (frame < validEnd_) validEnd_ = frame;
+  cache_.dropFrom(frame);
+  if (frame_ >= frame) loadedValid_ = false;
+}
+
+void Timeline::deliver(Agent& agent, CommBase& comm) {
+  // Writes outside a frame's computation (edits) are not events: agents see them by recomputing.
+  if (!computing_) return;
+  assert(deliverDepth_ < 64 && "param-changed triggers recurse without end");
+  ++deliverDepth_;
+  agent.paramChanged(comm);
+  --deliverDepth_;
+}
+
+std::vector<uint8_t> Timeline::snapshot() const {
+  std::vector<uint8_t> blob;
+  blob.reserve(stats_.lastBlobBytes + 64);
+  StateWriter w(blob);
+  for (const CommBase* c : stateful_) c->saveState(w);
+  for (const auto& a : agents_) a->saveState(w);
+  return blob;
+}
+
+void Timeline::load(int frame) {
+  const auto& blob = cache_.get(frame);
+  StateReader r(blob.data(), blob.size());
+  for (CommBase* c : stateful_) c->loadState(r, frame);
+  for (const auto& a : agents_) a->loadState(r);
+  assert(r.atEnd() && "a comm or agent read back a different amount of state than it saved");
+  frame_ = frame;
+  loadedValid_ = true;
+  ++stats_.framesRestored;
+}
+
+void Timeline::computeNext() {
+  if (listsDirty_) rebuildLists();
+  const int f = loadedValid_ ? frame_ + 1 : 0;
+  assert(f < length_);
+  computing_ = true;
+  frame_ = f;
+  ++epoch_;
+  try {
+    if (f == 0) {
+      for (CommBase* c : comms_) c->resetToStart();
+      for (const auto& a : agents_) a->reset();
+    }
+    for (CommBase* c : beginFrame_) c->beginFrame(f);
+    const FrameContext ctx = context(f);
+    for (auto& phase : byPhase_) {
+      for (Agent* a : phase) {
+        a->advanceFrame(ctx);
+        ++stats_.advanceCalls;
+      }
+    }
+  } catch (...) {
+    // A frame that failed half way is not a state: forget it, keep what came before.
+    computing_ = false;
+    loadedValid_ = false;
+    frame_ = -1;
+    invalidateFrom(f);
+    throw;
+  }
+  computing_ = false;
+  loadedValid_ = true;
+  ++stats_.framesComputed;
+  if (stats_.firstComputed < 0 || f < stats_.firstComputed) stats_.firstComputed = f;
+  stats_.lastComputed = std::max(stats_.lastComputed, f);
+  auto blob = snapshot();
+  stats_.lastBlobBytes = blob.size();
+  cache_.store(f, std::move(blob), f);
+  if (f >= validEnd_) validEnd_ = f + 1;
+}
+
+void Timeline::bringTo(int frame) {
+  assert(frame < validEnd_);
+  if (frame_ == frame && loadedValid_) return;
+  if (cache_.has(frame)) {
+    load(frame);
+    return;
+  }
+  // Evicted: replay from the nearest cached frame before it (or from the start).
+  const int c = cache_.latestAtOrBefore(frame);
+  if (c >= 0) {
+    load(c);
+  } else {
+    loadedValid_ = false;
+    frame_ = -1;
+  }
+  while (!(loadedValid_ && frame_ == frame)) computeNext();
+}
+
+void Timeline::goTo(int frame) {
+  if (frame < 0 || frame >= length_)
+    throw Error("frame " + std::to_string(frame) + " is outside the scene's frames 0.." + std::to_string(length_ - 1));
+  if (listsDirty_) rebuildLists();
+  if (frame < validEnd_) {
+    bringTo(frame);
+    return;
+  }
+  if (validEnd_ > 0) {
+    bringTo(validEnd_ - 1);
+  } else {
+    loadedValid_ = false;
+    frame_ = -1;
+  }
+  while (frame_ < frame || !loadedValid_) computeNext();
+}
+
+bool Timeline::stepTowards(int frame, int maxFrames) {
+  if (frame < 0 || frame >= length_)
+    throw Error("frame " + std::to_string(frame) + " is outside the scene's frames 0.." + std::to_string(length_ - 1));
+  if (frame < validEnd_) {
+    bringTo(frame);
+    return true;
+  }
+  if (validEnd_ > 0) {
+    bringTo(validEnd_ - 1);
+  } else {
+    loadedValid_ = false;
+    frame_ = -1;
+  }
+  for (int i = 0; i < maxFrames && (frame_ < frame || !loadedValid_); ++i) computeNext();
+  return loadedValid_ && frame_ == frame;
+}
+
+}  // namespace gp

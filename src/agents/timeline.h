@@ -1,0 +1,120 @@
+#pragma once
+// Timeline: computes the animation frame by frame and caches it (thesis A.1, keyframed caching).
+//
+// - goTo(f) shows frame f. A cached frame is restored from its blob without calling any agent.
+//   A stale or evicted frame is recomputed from the first stale frame (or the nearest cached frame
+//   before it), calling advanceFrame on every agent once per recomputed frame.
+// - An edit (a key added, moved or removed, a const changed) stales the frames from the first frame
+//   whose value changed; frames before it stay cached.
+// - The state blob of a frame holds every stateful comm (keyed comms' mode and driven value,
+//   continuous comms' value) and every agent's snapshot, so restoring a frame restores everything.
+// - Determinism: recomputation after any sequence of edits equals a fresh run, bit for bit, because
+//   the state of frame f-1 plus the keys fully determine frame f and randomness is keyed.
+#include <memory>
+#include <vector>
+
+#include "agents/agent.h"
+#include "agents/frame_cache.h"
+#include "comms/comm_bundle.h"
+
+namespace gp {
+
+struct TimelineConfig {
+  double fps = 25.0;           // frames per second, > 0
+  int length = 250;            // frames in the scene, >= 1
+  uint64_t seed = 1;           // the scene seed for the keyed generator
+  size_t cacheBudgetBytes = 0; // memory for cached frames; 0 = a quarter of physical memory
+  int checkpointInterval = 16; // frames between checkpoints kept under memory pressure, >= 1
+};
+
+class Timeline final : public CommHost, public RandomSource {
+ public:
+  explicit Timeline(const TimelineConfig& cfg = {});
+  ~Timeline() override;
+
+  CommBundle& root() { return root_; }
+  const CommBundle& root() const { return root_; }
+
+  // Adds an agent (a structural change: the whole animation becomes stale). Names must be unique.
+  template <class A, class... Args>
+  A& add(Args&&... args) {
+    auto a = std::make_unique<A>(std::forward<Args>(args)...);
+    A& ref = *a;
+    addAgent(std::move(a));
+    return ref;
+  }
+  Agent& addAgent(std::unique_ptr<Agent> agent);
+  void removeAgent(Agent& agent);
+  Agent* findAgent(std::string_view name) const;
+  size_t agentCount() const { return agents_.size(); }
+
+  double fps() const { return fps_; }
+  double dt() const { return 1.0 / fps_; }
+  int length() const override { return length_; }
+  uint64_t seed() const override { return seed_; }
+  void setLength(int frames);
+  void setSeed(uint64_t seed);
+  double timeOf(int frame) const { return frame / fps_; }
+
+  // Shows `frame`, computing what is needed. Throws gp::Error for a frame outside [0, length).
+  void goTo(int frame);
+  // Computes at most `maxFrames` frames towards `frame` (for a UI that computes in slices).
+  // Returns true when `frame` is shown.
+  bool stepTowards(int frame, int maxFrames);
+  int frame() const { return frame_; }       // the frame whose state is loaded (-1: none yet)
+  int validEnd() const { return validEnd_; } // frames [0, validEnd) are computed and current
+  bool cached(int f) const { return f < validEnd_ && cache_.has(f); }
+
+  void invalidateFrom(int frame) override;
+
+  FrameCache& cache() { return cache_; }
+  const FrameCache& cache() const { return cache_; }
+  void setCacheBudget(size_t bytes) { cache_.setBudget(bytes, frame_); }
+
+  struct Stats {
+    uint64_t advanceCalls = 0;     // advanceFrame calls on agents
+    uint64_t framesComputed = 0;   // frames computed (first time or again)
+    uint64_t framesRestored = 0;   // frames restored from the cache without any agent call
+    uint64_t lastBlobBytes = 0;    // size of the last frame's state blob
+    int firstComputed = -1, lastComputed = -1;  // range of frames computed since resetStats()
+  };
+  const Stats& stats() const { return stats_; }
+  void resetStats() { stats_ = Stats{}; }
+
+  // CommHost / RandomSource
+  bool computing() const override { return computing_; }
+  int currentFrame() const override { return frame_; }
+  uint64_t epoch() const override { return epoch_; }
+  void deliver(Agent& agent, CommBase& comm) override;
+  void registerComm(CommBase& c) override;
+  void unregisterComm(CommBase& c) override;
+
+  FrameContext context(int frame) const { return FrameContext{frame, timeOf(frame), dt(), fps_}; }
+
+ private:
+  void structureChanged();
+  void rebuildLists();
+  void computeNext();          // computes frame_ + 1 from the loaded state of frame_
+  void load(int frame);        // restores a cached frame
+  void bringTo(int frame);     // loads the state of a frame < validEnd (cached, or replayed)
+  std::vector<uint8_t> snapshot() const;
+
+  double fps_;
+  int length_;
+  uint64_t seed_;
+  CommBundle root_;
+  std::vector<std::unique_ptr<Agent>> agents_;
+  std::vector<Agent*> byPhase_[static_cast<int>(Phase::Count)];
+  std::vector<CommBase*> comms_, stateful_, beginFrame_;
+  bool listsDirty_ = true;
+  FrameCache cache_;
+  int frame_ = -1;
+  bool loadedValid_ = false;  // the live state is that of frame_ and is current
+  int validEnd_ = 0;
+  bool computing_ = false;
+  uint64_t epoch_ = 0;
+  int deliverDepth_ = 0;
+  Stats stats_;
+};
+
+}  // namespace gp

@@ -1,0 +1,110 @@
+#include "comms/comm_bundle.h"
+
+#include <algorithm>
+#include <functional>
+
+#include "agents/agent.h"
+
+namespace gp {
+
+void CommBase::unsubscribe(Agent& a) {
+  dependents_.erase(std::remove(dependents_.begin(), dependents_.end(), &a), dependents_.end());
+}
+
+void CommBase::setFromText(const std::string& text, int frame) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    if (type() == typeid(std::string)) {
+      j = text;  // a bare word for a string comm
+    } else {
+      throw Error("comm '" + path() + "': expected " + typeText() + ", got '" + text + "'");
+    }
+  }
+  setFromJson(j, frame);
+}
+
+CommBundle::~CommBundle() {
+  for (auto& [name, c] : comms_) host_.unregisterComm(*c);
+}
+
+void CommBundle::checkName(std::string_view name) const {
+  if (name.empty()) throw Error("an empty name in bundle '" + path_ + "'");
+  if (name.find('.') != std::string_view::npos)
+    throw Error("name '" + std::string(name) + "' in bundle '" + path_ + "' contains '.'");
+}
+
+CommBundle& CommBundle::child(std::string_view name) {
+  if (auto it = children_.find(name); it != children_.end()) return *it->second;
+  checkName(name);
+  const std::string key(name);
+  if (comms_.count(key)) throw Error("'" + join(key) + "' is already a comm, not a bundle");
+  auto b = std::make_unique<CommBundle>(host_, join(key));
+  CommBundle& ref = *b;
+  children_.emplace(key, std::move(b));
+  childOrder_.push_back(key);
+  return ref;
+}
+
+CommBundle* CommBundle::findChild(std::string_view name) const {
+  auto it = children_.find(name);
+  return it == children_.end() ? nullptr : it->second.get();
+}
+
+void CommBundle::removeChild(std::string_view name) {
+  auto it = children_.find(name);
+  if (it == children_.end()) return;
+  children_.erase(it);
+  childOrder_.erase(std::find(childOrder_.begin(), childOrder_.end(), name));
+}
+
+CommBase* CommBundle::find(std::string_view path) const {
+  const CommBundle* b = this;
+  while (true) {
+    const size_t dot = path.find('.');
+    if (dot == std::string_view::npos) {
+      auto it = b->comms_.find(path);
+      return it == b->comms_.end() ? nullptr : it->second.get();
+    }
+    b = b->findChild(path.substr(0, dot));
+    if (!b) return nullptr;
+    path = path.substr(dot + 1);
+  }
+}
+
+CommBase& CommBundle::comm(std::string_view path) const {
+  if (CommBase* c = find(path)) return *c;
+  // Name the longest prefix that exists, so a typo is easy to find.
+  const CommBundle* b = this;
+  std::string_view rest = path;
+  std::string known = path_;
+  while (true) {
+    const size_t dot = rest.find('.');
+    if (dot == std::string_view::npos) break;
+    const CommBundle* next = b->findChild(rest.substr(0, dot));
+    if (!next) break;
+    b = next;
+    known = b->path_;
+    rest = rest.substr(dot + 1);
+  }
+  std::string msg = "no comm '" + std::string(path) + "'";
+  if (!known.empty()) msg += " (bundle '" + known + "' exists";
+  std::string names;
+  for (const auto& n : b->commOrder_) names += (names.empty() ? "" : ", ") + n;
+  for (const auto& n : b->childOrder_) names += (names.empty() ? "" : ", ") + n;
+  if (!known.empty()) msg += names.empty() ? ")" : "; it has: " + names + ")";
+  else if (!names.empty()) msg += " (the root has: " + names + ")";
+  throw Error(msg);
+}
+
+void CommBundle::setFromText(std::string_view path, const std::string& text, int frame) {
+  comm(path).setFromText(text, frame);
+}
+
+void CommBundle::forEach(const std::function<void(CommBase&)>& fn) const {
+  for (const auto& n : commOrder_) fn(*comms_.find(n)->second);
+  for (const auto& n : childOrder_) children_.find(n)->second->forEach(fn);
+}
+
+}  // namespace gp

@@ -1,0 +1,56 @@
+#pragma once
+// StateWriter/StateReader: the byte blobs the frame cache keeps. Every stateful comm and agent
+// appends its per-frame state in a fixed order and reads it back in the same order.
+#include <cassert>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+namespace gp {
+
+class StateWriter {
+ public:
+  explicit StateWriter(std::vector<uint8_t>& out) : out_(out) {}
+  void raw(const void* p, size_t n) {
+    const auto* b = static_cast<const uint8_t*>(p);
+    out_.insert(out_.end(), b, b + n);
+  }
+  template <class T>
+  void pod(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    raw(&v, sizeof(T));
+  }
+  size_t size() const { return out_.size(); }
+
+ private:
+  std::vector<uint8_t>& out_;
+};
+
+class StateReader {
+ public:
+  StateReader(const uint8_t* data, size_t size) : p_(data), end_(data + size) {}
+  void raw(void* dst, size_t n) {
+    if (static_cast<size_t>(end_ - p_) < n) throw std::logic_error("StateReader: blob too short");
+    std::memcpy(dst, p_, n);
+    p_ += n;
+  }
+  template <class T>
+  T pod() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T v;
+    raw(&v, sizeof(T));
+    return v;
+  }
+  template <class T>
+  void pod(T& v) {
+    raw(&v, sizeof(T));
+  }
+  bool atEnd() const { return p_ == end_; }
+
+ private:
+  const uint8_t* p_;
+  const uint8_t* end_;
+};
+
+}  // namespace gp

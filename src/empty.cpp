@@ -1,0 +1,1 @@
+// Placeholder for a layer whose folder has no sources yet.

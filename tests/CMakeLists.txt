@@ -1,0 +1,33 @@
+include(GoogleTest)
+# One test executable per layer: tests/<layer>/*.cpp -> test_<layer>.
+set(layer_libs kernel gp_kernel world gp_world mannequin gp_mannequin behaviour gp_behaviour
+    render gp_render gui gp_gui cli gp_behaviour)
+list(LENGTH layer_libs n)
+math(EXPR last "${n} - 1")
+foreach(i RANGE 0 ${last} 2)
+  math(EXPR j "${i} + 1")
+  list(GET layer_libs ${i} layer)
+  list(GET layer_libs ${j} lib)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  if(srcs AND TARGET ${lib})
+    add_executable(test_${layer} ${srcs})
+    target_link_libraries(test_${layer} PRIVATE ${lib} GTest::gtest_main GTest::gmock)
+    target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "GEPPETTO_SHARED=${CMAKE_SOURCE_DIR}/../shared")
+  endif()
+endforeach()
+
+# Benchmarks (Google Benchmark): not part of the timed suite; `geppetto bench` runs them.
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+if(bench_srcs)
+  add_executable(geppetto_bench ${bench_srcs})
+  target_link_libraries(geppetto_bench PRIVATE gp_behaviour benchmark::benchmark_main)
+  if(TARGET gp_render)
+    target_link_libraries(geppetto_bench PRIVATE gp_render)
+  endif()
+  target_include_directories(geppetto_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Smoke run: every benchmark once, so a broken benchmark fails the suite.
+  add_test(NAME bench_smoke COMMAND geppetto_bench --benchmark_min_time=0 --benchmark_repetitions=1)
+  set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "GEPPETTO_BENCH_SMOKE=1;GEPPETTO_SHARED=${CMAKE_SOURCE_DIR}/../shared")
+endif()
