@@ -35,8 +35,8 @@ Timeline::Timeline(const TimelineConfig& cfg)
     : fps_(cfg.fps),
       length_(cfg.length),
       seed_(cfg.seed),
-      root_(*this, ""),
-      cache_(cfg.cacheBudgetBytes ? cfg.cacheBudgetBytes : defaultBudget(), cfg.checkpointInterval) {
+      cache_(cfg.cacheBudgetBytes ? cfg.cacheBudgetBytes : defaultBudget(), cfg.checkpointInterval),
+      root_(*this, "") {
   if (!(cfg.fps > 0) || cfg.fps > 1000) throw Error("timeline: fps must be in (0, 1000], got " + std::to_string(cfg.fps));
   if (cfg.length < 1) throw Error("timeline: the scene needs at least 1 frame, got " + std::to_string(cfg.length));
   cache_.resize(length_);
@@ -44,6 +44,7 @@ Timeline::Timeline(const TimelineConfig& cfg)
 
 Timeline::~Timeline() {
   // Comms are destroyed with root_ (after agents); they must not call back into a dead host.
+  dying_ = true;
   agents_.clear();
   comms_.clear();
 }
@@ -97,6 +98,7 @@ void Timeline::registerComm(CommBase& c) {
 }
 
 void Timeline::unregisterComm(CommBase& c) {
+  if (dying_) return;
   comms_.erase(std::remove(comms_.begin(), comms_.end(), &c), comms_.end());
   structureChanged();
 }

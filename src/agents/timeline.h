@@ -89,6 +89,9 @@ class Timeline final : public CommHost, public RandomSource {
   void registerComm(CommBase& c) override;
   void unregisterComm(CommBase& c) override;
 
+  // The live state as the cache would store it (tests compare these bit for bit).
+  std::vector<uint8_t> captureState() const { return snapshot(); }
+
   FrameContext context(int frame) const { return FrameContext{frame, timeOf(frame), dt(), fps_}; }
 
  private:
@@ -102,7 +105,6 @@ class Timeline final : public CommHost, public RandomSource {
   double fps_;
   int length_;
   uint64_t seed_;
-  CommBundle root_;
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<Agent*> byPhase_[static_cast<int>(Phase::Count)];
   std::vector<CommBase*> comms_, stateful_, beginFrame_;
@@ -114,7 +116,9 @@ class Timeline final : public CommHost, public RandomSource {
   bool computing_ = false;
   uint64_t epoch_ = 0;
   int deliverDepth_ = 0;
+  bool dying_ = false;
   Stats stats_;
+  CommBundle root_;  // last: destroyed first, while the lists it unregisters from still exist
 };
 
 }  // namespace gp
