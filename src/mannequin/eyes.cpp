@@ -1,0 +1,44 @@
+#include "mannequin/eyes.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mannequin/ik.h"
+
+namespace gp {
+
+EyeAim aimEyes(const Skeleton& s, Pose& pose, const glm::vec3& pointIn, FixationSpace space, const RigidTransform& root,
+               const EyeLimits& lim) {
+  EyeAim out;
+  const int head = s.joint(Role::Head);
+  const int eyes[2] = {s.joint(Role::LeftEye), s.joint(Role::RightEye)};
+  if (head < 0) return out;
+  if (!std::isfinite(pointIn.x) || !std::isfinite(pointIn.y) || !std::isfinite(pointIn.z)) return out;
+  // The point in head coordinates.
+  glm::vec3 p = pointIn;
+  if (space != FixationSpace::Head) {
+    std::vector<RigidTransform> w;
+    forwardKinematics(s, pose, w);
+    glm::vec3 pr = space == FixationSpace::World ? root.inverse().apply(pointIn) : pointIn;
+    p = w[static_cast<size_t>(head)].inverse().apply(pr);
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (eyes[i] < 0 || s[eyes[i]].parent != head) continue;
+    const size_t e = static_cast<size_t>(eyes[i]);
+    const glm::vec3 d = p - pose.translation[e];  // in the head frame (the eye's rest frame)
+    const float horiz = std::sqrt(d.x * d.x + d.z * d.z);
+    float yaw = 0, pitch = 0;
+    if (horiz + std::fabs(d.y) > 1e-6f) {
+      yaw = glm::degrees(std::atan2(d.x, d.z));
+      pitch = glm::degrees(std::atan2(-d.y, horiz));
+    }
+    const float cy = std::clamp(yaw, -lim.yawDeg, lim.yawDeg);
+    const float cp = std::clamp(pitch, -lim.pitchUpDeg, lim.pitchDownDeg);
+    out.clamped[i] = cy != yaw || cp != pitch;
+    out.yawPitchDeg[i] = {cy, cp};
+    pose.rotation[e] = fromYawPitchRoll(cy, cp, 0.0f);
+  }
+  return out;
+}
+
+}  // namespace gp
