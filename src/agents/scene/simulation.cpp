@@ -1,0 +1,156 @@
+#include "agents/scene/simulation.h"
+
+#include <cmath>
+
+#include "agents/scene/bump_detector.h"
+#include "world/mesh.h"
+
+namespace gp {
+
+int secondsToFrame(double seconds, double fps) { return static_cast<int>(std::lround(seconds * fps)); }
+
+namespace {
+
+glm::quat yawQuat(double deg) { return glm::angleAxis(static_cast<float>(glm::radians(deg)), glm::vec3(0, 1, 0)); }
+
+MeshPtr shapeMesh(const SceneDescription& s, const ObjectDesc& o) {
+  switch (o.shape.kind) {
+    case ShapeDesc::Box: return makeBox(o.shape.box);
+    case ShapeDesc::Cylinder: return makeCylinder(static_cast<float>(o.shape.radius), static_cast<float>(o.shape.height));
+    case ShapeDesc::Sphere: return makeSphere(static_cast<float>(o.shape.radius));
+    case ShapeDesc::Mesh: {
+      const std::string path = resolveAssetPath(s, o.shape.mesh);
+      try {
+        return loadMesh(path);
+      } catch (const Error& e) {
+        throw Error("object '" + o.id + "': " + e.what());
+      }
+    }
+  }
+  throw Error("object '" + o.id + "': unknown shape");
+}
+
+ObjectFlags flagsOf(const std::vector<std::string>& names) {
+  ObjectFlags f;
+  for (const auto& n : names) {
+    if (n == "person") f.person = true;
+    else if (n == "moving") f.moving = true;
+    else if (n == "avoid") f.avoid = true;
+    else if (n == "occluding") f.occluding = true;
+  }
+  return f;
+}
+
+}  // namespace
+
+Simulation::Simulation(const SceneDescription& scene, const SimulationOptions& opts) : scene_(scene) {
+  TimelineConfig cfg;
+  cfg.fps = scene.fps;
+  cfg.length = scene.frames;
+  cfg.seed = opts.seed.value_or(scene.seed);
+  cfg.cacheBudgetBytes = opts.cacheBudgetBytes;
+  timeline_ = std::make_unique<Timeline>(cfg);
+  world_ = std::make_unique<World>(*timeline_);
+  events_ = std::make_unique<EventLog>(timeline_->root());
+  const int last = scene.frames - 1;
+
+  for (const ObjectDesc& o : scene.objects) {
+    PhysicalObject& obj = world_->addObject(o.id, shapeMesh(scene, o), flagsOf(o.flags), o.colour);
+    obj.position.setKey(0, o.ballistic ? o.ballistic->from : o.position);
+    obj.orientation.setKey(0, yawQuat(o.yaw));
+    for (const auto& [name, value] : o.features) obj.setFeature(name, value);
+    if (o.velocity) {
+      // Constant velocity: two linear keys, so the keys' rate is the velocity at every frame.
+      obj.position.setKey(last, o.position + *o.velocity * static_cast<float>(last / scene.fps));
+    }
+    for (const ObjectKeyDesc& k : o.keys) {
+      const int f = std::min(last, secondsToFrame(k.time, scene.fps));
+      if (k.position) obj.position.setKey(f, *k.position);
+      if (k.yaw) obj.orientation.setKey(f, yawQuat(*k.yaw));
+    }
+    if (o.ballistic) {
+      const BallisticDesc& b = *o.ballistic;
+      world_->addBallistic(obj, Launch{b.launch_time, b.from, b.speed, b.elevation, b.azimuth, b.drag});
+    }
+  }
+  CommBundle& actorsBundle = timeline_->root().child("actors");
+  for (const ActorDesc& a : scene.actors) {
+    PhysicalObject& body = world_->addObject(a.id, makeCylinder(kBodyRadius, kBodyHeight, 12),
+                                             ObjectFlags{.person = true, .moving = true, .avoid = true, .occluding = false},
+                                             glm::vec3(0.85f, 0.75f, 0.6f));
+    body.position.setKey(0, a.position);
+    body.orientation.setKey(0, yawQuat(a.yaw));
+    actors_.push_back(std::make_unique<Actor>(actorsBundle.child(a.id), body, a));
+  }
+  world_->addAgents();
+  for (auto& a : actors_) timeline_->add<BumpDetector>(*a, *world_, *events_);
+  for (const std::string& s : opts.sets) applySet(s, 0);
+}
+
+Simulation::~Simulation() {
+  actors_.clear();
+  events_.reset();
+  world_.reset();
+  timeline_.reset();
+}
+
+Actor* Simulation::findActor(std::string_view id) const {
+  for (const auto& a : actors_)
+    if (a->id() == id) return a.get();
+  return nullptr;
+}
+
+void Simulation::applySet(const std::string& assignment, int frame) {
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) throw Error("--set '" + assignment + "': expected PATH=VALUE");
+  timeline_->root().setFromText(assignment.substr(0, eq), assignment.substr(eq + 1), frame);
+}
+
+namespace {
+nlohmann::json vec(const glm::vec3& v) {
+  auto r = [](float x) { return std::round(static_cast<double>(x) * 1e6) / 1e6; };
+  return nlohmann::json::array({r(v.x), r(v.y), r(v.z)});
+}
+nlohmann::json quat(const glm::quat& q) {
+  auto r = [](float x) { return std::round(static_cast<double>(x) * 1e6) / 1e6; };
+  return nlohmann::json::array({r(q.x), r(q.y), r(q.z), r(q.w)});
+}
+}  // namespace
+
+nlohmann::json Simulation::frameRecord() const {
+  using nlohmann::json;
+  const int f = timeline_->frame();
+  json rec;
+  rec["frame"] = f;
+  rec["time"] = std::round(timeline_->timeOf(f) * 1e6) / 1e6;
+  json actors = json::object();
+  for (const auto& a : actors_) {
+    json j;
+    j["root"] = vec(a->root());
+    j["yaw"] = std::round(static_cast<double>(a->yawDeg()) * 1e4) / 1e4;
+    j["speed"] = std::round(static_cast<double>(glm::length(*a->body().velocity.ptr())) * 1e6) / 1e6;
+    j["state"] = *a->state.ptr();
+    actors[a->id()] = j;
+  }
+  rec["actors"] = actors;
+  json objects = json::object();
+  for (const PhysicalObject* o : world_->all()) {
+    if (*o->person.ptr()) continue;
+    objects[o->id()] = json{{"position", vec(*o->position.ptr())}, {"orientation", quat(*o->orientation.ptr())}};
+  }
+  rec["objects"] = objects;
+  json events = json::array();
+  for (const Event& e : events_->events()) {
+    json j;
+    if (e.actor >= 0) j["actor"] = world_->object(static_cast<uint32_t>(e.actor)).id();
+    j["type"] = eventTypeName(e.type);
+    if (e.object >= 0) j["object"] = world_->object(static_cast<uint32_t>(e.object)).id();
+    if (e.reason != EventReason::None) j["reason"] = eventReasonName(e.reason);
+    if (e.type == EventType::CollisionPredicted) j["ttc"] = std::isfinite(e.value) ? json(e.value) : json(nullptr);
+    events.push_back(j);
+  }
+  rec["events"] = events;
+  return rec;
+}
+
+}  // namespace gp

@@ -1,0 +1,153 @@
+#include "world/world.h"
+
+#include <cmath>
+
+namespace gp {
+
+glm::vec3 Launch::initialVelocity() const {
+  const double el = glm::radians(elevation), az = glm::radians(azimuth);
+  return glm::vec3(static_cast<float>(speed * std::cos(el) * std::sin(az)), static_cast<float>(speed * std::sin(el)),
+                   static_cast<float>(speed * std::cos(el) * std::cos(az)));
+}
+
+// Files moved objects in the grid and derives the velocity of key-following objects.
+class WorldUpdate final : public Agent {
+ public:
+  explicit WorldUpdate(World& w) : Agent("world.update"), w_(w) {}
+  Phase phase() const override { return Phase::World; }
+  void advanceFrame(const FrameContext& c) override {
+    w_.refreshIndex();
+    for (auto& o : w_.objects_) {
+      w_.frameStart_[o->index()] = *o->position.ptr();
+      if (o->velocityDriven || !o->position.followsKeys()) continue;
+      const glm::vec3 v = o->position.keyedRatePerFrame(c.frame) * static_cast<float>(c.fps);
+      if (!(v == *o->velocity.ptr())) o->velocity.set(v);
+    }
+  }
+  void loadState(StateReader&) override { w_.refreshIndex(); }
+
+ private:
+  World& w_;
+};
+
+// Flies an object from its launch: exact projectile motion without drag, RK4 with drag.
+class BallisticMotion final : public Agent {
+ public:
+  BallisticMotion(PhysicalObject& o, const Launch& l) : Agent("world.ballistic." + o.id()), o_(o), l_(l) {
+    o.velocityDriven = true;
+  }
+  Phase phase() const override { return Phase::World; }
+  void advanceFrame(const FrameContext& c) override {
+    const double t = c.time - l_.launchTime;
+    if (t < 0) {
+      if (!(glm::vec3(0) == *o_.velocity.ptr())) o_.velocity.set(glm::vec3(0));
+      return;
+    }
+    if (!o_.position.held()) {
+      if (t > c.dt + 1e-9) return;  // the animator took it over with a key after launch
+      o_.position.hold(index());
+    }
+    if (!o_.position.heldBy(index())) return;
+    const glm::dvec3 v0 = glm::dvec3(l_.initialVelocity());
+    glm::dvec3 p, v;
+    if (l_.drag <= 0) {
+      p = glm::dvec3(l_.from) + v0 * t + glm::dvec3(0, -0.5 * kGravity * t * t, 0);
+      v = v0 + glm::dvec3(0, -kGravity * t, 0);
+    } else {
+      // Integrate from the last published state (a comm, so it is restored with the frame).
+      const double t0 = std::max(0.0, t - c.dt);
+      p = t0 == 0 ? glm::dvec3(l_.from) : glm::dvec3(*o_.position.ptr());
+      v = t0 == 0 ? v0 : glm::dvec3(*o_.velocity.ptr());
+      const int steps = 8;
+      const double h = (t - t0) / steps;
+      auto acc = [&](const glm::dvec3& vel) { return glm::dvec3(0, -kGravity, 0) - l_.drag * glm::length(vel) * vel; };
+      for (int i = 0; i < steps; ++i) {
+        const glm::dvec3 k1v = acc(v), k1p = v;
+        const glm::dvec3 k2v = acc(v + 0.5 * h * k1v), k2p = v + 0.5 * h * k1v;
+        const glm::dvec3 k3v = acc(v + 0.5 * h * k2v), k3p = v + 0.5 * h * k2v;
+        const glm::dvec3 k4v = acc(v + h * k3v), k4p = v + h * k3v;
+        p += h / 6 * (k1p + 2.0 * k2p + 2.0 * k3p + k4p);
+        v += h / 6 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+      }
+    }
+    if (p.y <= 0) {  // on the ground: it stops there
+      p.y = 0;
+      v = glm::dvec3(0);
+    }
+    o_.position.set(glm::vec3(p));
+    o_.velocity.set(glm::vec3(v));
+  }
+
+ private:
+  PhysicalObject& o_;
+  Launch l_;
+};
+
+// The velocity of objects moved by agents (held by a hand, say), by difference over the frame.
+class VelocityRecord final : public Agent {
+ public:
+  explicit VelocityRecord(World& w) : Agent("world.velocity"), w_(w) {}
+  Phase phase() const override { return Phase::Record; }
+  void advanceFrame(const FrameContext& c) override {
+    for (auto& o : w_.objects_) {
+      if (o->velocityDriven || o->position.followsKeys()) continue;
+      const glm::vec3 v = (*o->position.ptr() - w_.frameStart_[o->index()]) * static_cast<float>(c.fps);
+      if (!(v == *o->velocity.ptr())) o->velocity.set(v);
+    }
+  }
+
+ private:
+  World& w_;
+};
+
+World::World(Timeline& t, float gridCell) : timeline_(t), bundle_(t.root().child("objects")), grid_(gridCell) {}
+World::~World() = default;
+
+PhysicalObject& World::addObject(const std::string& id, MeshPtr mesh, const ObjectFlags& flags, glm::vec3 colour) {
+  if (byId_.count(id)) throw Error("object '" + id + "' is defined twice");
+  if (agentsAdded_) throw Error("object '" + id + "': objects are added before the world's agents");
+  const auto index = static_cast<uint32_t>(objects_.size());
+  objects_.push_back(std::make_unique<PhysicalObject>(bundle_.child(id), id, index, std::move(mesh), flags, colour));
+  PhysicalObject* o = objects_.back().get();
+  byId_.emplace(id, index);
+  all_.push_back(o);
+  if (flags.person) people_.push_back(o);
+  if (flags.moving) moving_.push_back(o);
+  if (flags.avoid) avoid_.push_back(o);
+  if (flags.occluding) occluding_.push_back(o);
+  filed_.push_back(glm::vec3(NAN));
+  frameStart_.push_back(glm::vec3(0));
+  return *o;
+}
+
+void World::addBallistic(PhysicalObject& o, const Launch& l) {
+  if (agentsAdded_) throw Error("object '" + o.id() + "': launches are added before the world's agents");
+  o.velocityDriven = true;
+  launches_.emplace_back(&o, l);
+}
+
+void World::addAgents() {
+  if (agentsAdded_) return;
+  agentsAdded_ = true;
+  timeline_.add<WorldUpdate>(*this);
+  for (auto& [o, l] : launches_) timeline_.add<BallisticMotion>(*o, l);
+  timeline_.add<VelocityRecord>(*this);
+}
+
+PhysicalObject* World::find(std::string_view id) const {
+  auto it = byId_.find(std::string(id));
+  return it == byId_.end() ? nullptr : objects_[it->second].get();
+}
+
+void World::refreshIndex() {
+  for (auto& o : objects_) {
+    const glm::vec3 p = *o->position.ptr();
+    glm::vec3& f = filed_[o->index()];
+    if (p == f) continue;  // NaN (never filed) compares unequal
+    f = p;
+    const glm::vec3 c = o->centre();
+    grid_.update(o->index(), glm::vec2(c.x, c.z), o->footprintRadius());
+  }
+}
+
+}  // namespace gp

@@ -1,0 +1,87 @@
+#pragma once
+// World: the physical objects of a scene, lists of them per flag, and a spatial index (thesis A.2).
+// The lists let tests skip whole classes of objects (only occluders in the occlusion test, only
+// moving objects for the side-on collision agents); the grid answers neighbourhood queries.
+//
+// Its agents (added by addAgents) run first in every frame:
+//   WorldUpdate  (Phase::World)  files moved objects in the grid, sets the velocity of objects that
+//                                follow their keys from the keys' rate of change
+//   BallisticMotion (Phase::World)  flies launched objects (projectile motion, optional drag)
+//   VelocityRecord (Phase::Record)  velocity of objects agents moved this frame, by difference
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "agents/timeline.h"
+#include "world/physical_object.h"
+#include "world/spatial_grid.h"
+
+namespace gp {
+
+// Projectile launch (3.5.2). Angles in degrees: azimuth about +y from +z towards +x, elevation up
+// from the horizontal. drag rho >= 0 gives a = -rho |V| V (1/m).
+struct Launch {
+  double launchTime = 0;  // s
+  glm::vec3 from{0};      // m, the object's position (bottom centre) at launch
+  double speed = 0;       // m/s
+  double elevation = 0;   // deg
+  double azimuth = 0;     // deg
+  double drag = 0;        // 1/m
+  glm::vec3 initialVelocity() const;
+};
+constexpr float kGravity = 9.81f;  // m/s^2
+
+class World {
+ public:
+  explicit World(Timeline& t, float gridCell = 2.0f);
+  ~World();
+
+  Timeline& timeline() const { return timeline_; }
+  // Adds an object (a structural change). Ids are unique and contain no '.'.
+  PhysicalObject& addObject(const std::string& id, MeshPtr mesh, const ObjectFlags& flags, glm::vec3 colour = glm::vec3(0.7f));
+  // Makes an object fly from its launch (must be called before the world's agents are added).
+  void addBallistic(PhysicalObject& o, const Launch& launch);
+  // Adds the world's agents to the timeline; call once, after the objects.
+  void addAgents();
+
+  PhysicalObject* find(std::string_view id) const;
+  PhysicalObject& object(uint32_t index) const { return *objects_[index]; }
+  size_t size() const { return objects_.size(); }
+  const std::vector<PhysicalObject*>& all() const { return all_; }
+  const std::vector<PhysicalObject*>& people() const { return people_; }
+  const std::vector<PhysicalObject*>& moving() const { return moving_; }
+  const std::vector<PhysicalObject*>& avoid() const { return avoid_; }
+  const std::vector<PhysicalObject*>& occluding() const { return occluding_; }
+
+  // Neighbourhood queries (ground plane) at the current frame's positions.
+  const SpatialGrid& grid() const { return grid_; }
+  void refreshIndex();  // files every object whose position changed (called by WorldUpdate)
+  template <class Fn>
+  void within(const glm::vec3& p, float r, Fn&& fn) const {
+    grid_.within(glm::vec2(p.x, p.z), r, [&](uint32_t i) { fn(*objects_[i]); });
+  }
+  template <class Fn>
+  void inCone(const glm::vec3& apex, const glm::vec3& dir, float halfAngleDeg, float r, Fn&& fn) const {
+    glm::vec2 d(dir.x, dir.z);
+    const float len = glm::length(d);
+    d = len > 1e-6f ? d / len : glm::vec2(0, 1);
+    grid_.inCone(glm::vec2(apex.x, apex.z), d, halfAngleDeg, r, [&](uint32_t i) { fn(*objects_[i]); });
+  }
+
+ private:
+  friend class WorldUpdate;
+  friend class VelocityRecord;
+  Timeline& timeline_;
+  CommBundle& bundle_;
+  std::vector<std::unique_ptr<PhysicalObject>> objects_;
+  std::unordered_map<std::string, uint32_t> byId_;
+  std::vector<PhysicalObject*> all_, people_, moving_, avoid_, occluding_;
+  std::vector<std::pair<PhysicalObject*, Launch>> launches_;
+  SpatialGrid grid_;
+  std::vector<glm::vec3> filed_;       // position each object was last filed at
+  std::vector<glm::vec3> frameStart_;  // positions at the start of this frame (agent-driven objects)
+  bool agentsAdded_ = false;
+};
+
+}  // namespace gp
