@@ -162,6 +162,24 @@ TEST(HeadlessRender, LinesRespectDepthUnlessOnTop) {
   EXPECT_FALSE(greenNear(headless().render(s)));
   s.lines[0].onTop = true;
   EXPECT_TRUE(greenNear(headless().render(s)));
+  // Switching the line's overlay kind off hides it; other kinds leave it alone.
+  s.lines[0].kind = Overlay::Gaze;
+  s.overlays = kAllOverlays & ~overlayBit(Overlay::Gaze);
+  EXPECT_FALSE(greenNear(headless().render(s)));
+  s.overlays = parseOverlays("gaze,path");
+  EXPECT_TRUE(greenNear(headless().render(s)));
+}
+
+TEST(Overlays, ParseNamesAllAndNone) {
+  EXPECT_EQ(parseOverlays("all"), kAllOverlays);
+  EXPECT_EQ(parseOverlays("none"), 0u);
+  EXPECT_EQ(parseOverlays("gaze,footfalls"), overlayBit(Overlay::Gaze) | overlayBit(Overlay::Footfalls));
+  try {
+    parseOverlays("gaze,paths");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'paths'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(HeadlessRender, SameSceneGivesIdenticalPixels) {

@@ -71,9 +71,10 @@ DemoFrame demoFrame(int frame) {
   }
 
   // Overlays: gaze ray to the focus, and the path.
-  s.lines.push_back({headW, target, {1.0f, 0.9f, 0.1f}, true});
-  addCross(s.lines, target, 0.15f, {1.0f, 0.9f, 0.1f}, true);
-  addCircle(s.lines, glm::vec3(0.0f, 0.01f, 0.0f), r, {0.1f, 0.6f, 0.2f}, 64);
+  const glm::vec3 eyesW = glm::vec3(base * glm::vec4(0.0f, 1.65f, 0.12f, 1.0f));
+  s.lines.push_back({eyesW, target, {1.0f, 0.9f, 0.1f}, false, Overlay::Gaze});
+  addCross(s.lines, target, 0.15f, {1.0f, 0.9f, 0.1f}, Overlay::Gaze, true);
+  addCircle(s.lines, glm::vec3(0.0f, 0.01f, 0.0f), r, {0.1f, 0.6f, 0.2f}, Overlay::Path, 64);
 
   Orbit main;
   main.yawDeg = 25.0f;

@@ -258,7 +258,7 @@ void Renderer::draw(const RenderScene& s, int w, int h) {
     const bool onTop = pass == 1;
     scratch_.clear();
     for (const Line& l : s.lines)
-      if (l.onTop == onTop) {
+      if (l.onTop == onTop && (s.overlays & overlayBit(l.kind))) {
         pushVertex(scratch_, l.a, l.colour);
         pushVertex(scratch_, l.b, l.colour);
       }

@@ -1,0 +1,29 @@
+#pragma once
+// The seam between a scene and the renderer, shared by `geppetto render` and `geppetto view`:
+// what there is to draw (length, frame rate) and the RenderScene of one frame. Today only the
+// built-in demo scene is drawn; connecting scene files means filling RenderScene from the World
+// and the mannequins in buildRenderScene.
+#ifdef GEPPETTO_HAVE_GUI
+#include <glm/glm.hpp>
+#include <string>
+
+#include "gui/render/demo_scene.h"
+
+namespace gp::cli {
+
+struct RenderSource {
+  std::string scenePath;  // empty = the built-in demo
+  int frameCount = render::kDemoFrameCount;
+  double fps = render::kDemoFps;  // frames per second
+};
+
+// Opens a scene for drawing; throws gp::Error for a file that cannot be drawn.
+RenderSource openRenderSource(const std::string& scenePath);
+// Everything drawn at `frame` (0 <= frame < frameCount), with the cameras it offers: the scene's
+// named cameras and each actor's pose for follow:/face: cameras.
+render::DemoFrame buildRenderScene(const RenderSource& source, int frame);
+// "WxH" -> pixels, each 16..8192; throws gp::Error.
+glm::ivec2 parseSize(const std::string& spec);
+
+}  // namespace gp::cli
+#endif
