@@ -51,8 +51,13 @@ class BallisticMotion final : public Agent {
     const glm::dvec3 v0 = glm::dvec3(l_.initialVelocity());
     glm::dvec3 p, v;
     if (l_.drag <= 0) {
-      p = glm::dvec3(l_.from) + v0 * t + glm::dvec3(0, -0.5 * kGravity * t * t, 0);
-      v = v0 + glm::dvec3(0, -kGravity * t, 0);
+      // Exact, and it stops where it lands (y back to the launch ground level 0).
+      const double y0 = l_.from.y;
+      const double disc = v0.y * v0.y + 2.0 * kGravity * std::max(0.0, y0);
+      const double tLand = (v0.y + std::sqrt(disc)) / kGravity;
+      const double tt = std::min(t, tLand);
+      p = glm::dvec3(l_.from) + v0 * tt + glm::dvec3(0, -0.5 * kGravity * tt * tt, 0);
+      v = t >= tLand ? glm::dvec3(0) : v0 + glm::dvec3(0, -kGravity * tt, 0);
     } else {
       // Integrate from the last published state (a comm, so it is restored with the frame).
       const double t0 = std::max(0.0, t - c.dt);
