@@ -657,7 +657,12 @@ const std::vector<std::string>& objectFlagNames() {
 SceneDescription parseScene(const json& doc, const std::string& fileNameForMessages) {
   depthCheck(doc, fileNameForMessages);
   Reader r(fileNameForMessages);
-  return r.scene(doc);
+  try {
+    return r.scene(doc);
+  } catch (const json::exception& e) {
+    // Every value is type-checked before it is read, so this is a bug here; still a clean error.
+    throw Error(fileNameForMessages + ": unexpected JSON value (" + e.what() + ")");
+  }
 }
 
 SceneDescription parseSceneText(const std::string& text, const std::string& file) {
@@ -680,6 +685,22 @@ SceneDescription parseSceneText(const std::string& text, const std::string& file
     if (auto p = reason.find("syntax error"); p != std::string::npos) reason = reason.substr(p);
     else if (auto q = reason.find(": "); q != std::string::npos) reason = reason.substr(q + 2);
     throw Error(file + ": line " + std::to_string(line) + ", column " + std::to_string(col + 1) + ": " + reason);
+  } catch (const json::exception& e) {
+    // A number literal too large for any number type: the library names the literal but not
+    // where it is, so find its first occurrence for the line and column.
+    std::string what = e.what();
+    std::string literal;
+    if (auto a = what.find("parsing '"); a != std::string::npos)
+      if (auto b = what.find('\'', a + 9); b != std::string::npos) literal = what.substr(a + 9, b - a - 9);
+    const size_t pos = literal.empty() ? std::string::npos : text.find(literal);
+    if (pos == std::string::npos) throw Error(file + ": " + what);
+    size_t line = 1, col = 1;
+    for (size_t i = 0; i < pos; ++i) {
+      if (text[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+    throw Error(file + ": line " + std::to_string(line) + ", column " + std::to_string(col) + ": number " + literal +
+                " is out of range");
   }
   return parseScene(doc, file);
 }
