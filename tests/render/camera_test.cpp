@@ -58,6 +58,20 @@ TEST(Camera, OrbitYawZeroSitsOnPlusZAndGesturesMoveAsAPersonExpects) {
   EXPECT_NEAR(f.distance, 1.0f / std::sin(glm::radians(22.5f)), 1e-3f);
 }
 
+TEST(Camera, OrbitFromCameraReproducesTheCamera) {
+  Orbit o;
+  o.yawDeg = -130;
+  o.pitchDeg = 35;
+  o.distance = 7;
+  o.target = {1, 2, -3};
+  o.fovyDeg = 30;
+  const Camera c = orbitCamera(o);
+  const Camera back = orbitCamera(orbitFromCamera(c));
+  EXPECT_NEAR(glm::length(back.eye - c.eye), 0.0f, 1e-4f);
+  EXPECT_NEAR(glm::length(back.target - c.target), 0.0f, 1e-6f);
+  EXPECT_EQ(back.fovyDeg, 30.0f);
+}
+
 TEST(Camera, FollowIsBehindAndFaceIsInFront) {
   const glm::vec3 pos(2, 0, 3), fwd(1, 0, 0);
   const Camera f = followCamera(pos, fwd, 4.0f, 2.0f, 1.2f);

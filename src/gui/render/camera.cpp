@@ -30,6 +30,18 @@ Camera orbitCamera(const Orbit& o) {
   return c;
 }
 
+Orbit orbitFromCamera(const Camera& c) {
+  Orbit o;
+  const glm::vec3 d = c.eye - c.target;
+  o.target = c.target;
+  o.distance = std::clamp(glm::length(d), 0.1f, 1000.0f);
+  o.yawDeg = glm::degrees(std::atan2(d.x, d.z));
+  o.pitchDeg = std::clamp(glm::degrees(std::asin(std::clamp(d.y / std::max(glm::length(d), 1e-6f), -1.0f, 1.0f))),
+                          -89.0f, 89.0f);
+  o.fovyDeg = c.fovyDeg;
+  return o;
+}
+
 Orbit orbitRotate(Orbit o, float dx, float dy) {
   o.yawDeg -= dx * 0.3f;
   o.yawDeg = std::fmod(o.yawDeg, 360.0f);

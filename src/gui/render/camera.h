@@ -30,6 +30,9 @@ struct Orbit {
   float fovyDeg = 45.0f;
 };
 Camera orbitCamera(const Orbit& o);
+// The orbit that sees what `c` sees (its eye, target and field of view), so that a named,
+// follow or face camera can be taken over by the mouse without a jump.
+Orbit orbitFromCamera(const Camera& c);
 // Mouse gestures, in pixels of movement over a viewport `viewportHeightPx` tall.
 Orbit orbitRotate(Orbit o, float dxPx, float dyPx);              // 0.3 degrees per pixel
 Orbit orbitPan(Orbit o, float dxPx, float dyPx, float viewportHeightPx);  // target follows the cursor

@@ -196,9 +196,10 @@ void Renderer::drawLines(const std::vector<float>& v, const glm::mat4& viewProj,
   gl_.BindVertexArray(0);
 }
 
-void Renderer::draw(const RenderScene& s, int w, int h) {
+void Renderer::draw(const RenderScene& s, int w, int h, int x0, int y0) {
   releaseExpired();
-  gl_.Viewport(0, 0, w, h);
+  gl_.Disable(GL_SCISSOR_TEST);
+  gl_.Viewport(x0, y0, w, h);
   gl_.ClearColor(s.background.r, s.background.g, s.background.b, 1.0f);
   gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl_.Enable(GL_DEPTH_TEST);

@@ -21,9 +21,10 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Clears to the background and draws grid, items and lines into a viewport of the given size
-  // (pixels) at the bound framebuffer's origin.
-  void draw(const RenderScene& scene, int widthPx, int heightPx);
+  // Clears the bound framebuffer to the background and draws grid, items and lines into the
+  // viewport of widthPx x heightPx pixels whose bottom-left corner is at (x0Px, y0Px) (GL's
+  // convention: y up from the bottom of the framebuffer).
+  void draw(const RenderScene& scene, int widthPx, int heightPx, int x0Px = 0, int y0Px = 0);
 
   const Gl& gl() const { return gl_; }
   // Meshes currently held on the GPU (freed once no MeshPtr to them is left).

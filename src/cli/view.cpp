@@ -1,0 +1,105 @@
+// geppetto view: the authoring window on a scene. Without a display it says so and renders a
+// short preview with the headless renderer instead.
+#ifdef GEPPETTO_HAVE_GUI
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/render_source.h"
+#include "comms/error.h"
+#include "gui/render/frame_sink.h"
+#include "gui/render/headless_renderer.h"
+#include "gui/render/progress_bar.h"
+#include "gui/viewer_app.h"
+
+namespace gp::cli {
+
+namespace {
+
+// The viewer's window onto a RenderSource. The simulation, selection menus and edits belong to
+// the lead's model; this one only draws.
+class SourceModel : public gui::ViewerModel {
+ public:
+  explicit SourceModel(RenderSource s) : src_(std::move(s)) {}
+  std::string title() const override { return src_.scenePath.empty() ? "demo scene" : src_.scenePath; }
+  int frameCount() const override { return src_.frameCount; }
+  double framesPerSecond() const override { return src_.fps; }
+  void buildFrame(int frame, render::RenderScene& scene, render::CameraTargets& cameras) override {
+    render::DemoFrame f = buildRenderScene(src_, frame);
+    scene = std::move(f.scene);
+    cameras = std::move(f.cameras);
+  }
+
+ private:
+  RenderSource src_;
+};
+
+struct ViewOptions {
+  CommonOptions common;
+  std::string scene;
+  std::string size = "1280x800";
+  gui::ViewerOptions viewer;
+};
+
+int preview(const RenderSource& src, const ViewOptions& o, const std::string& why) {
+  const double seconds = 3.0;
+  const int frames = std::max(1, std::min(src.frameCount, int(seconds * src.fps)));
+  std::string out = o.common.out.empty() ? "geppetto_preview.mp4" : o.common.out;
+  std::cout << "geppetto view: " << why << "; rendering a " << frames << "-frame preview headlessly instead\n";
+  const glm::ivec2 size(640, 360);
+  render::HeadlessRenderer renderer(size.x, size.y, 4);
+  std::unique_ptr<render::FrameSink> sink;
+  try {
+    sink = render::openFrameSink(out, size.x, size.y, src.fps);
+  } catch (const Error&) {
+    // No ffmpeg, or the working directory is not writable: PNGs in the temporary directory.
+    out = (std::filesystem::temp_directory_path() / "geppetto_preview/").string();
+    sink = render::openFrameSink(out, size.x, size.y, src.fps);
+  }
+  render::ProgressBar bar("preview", frames);
+  for (int f = 0; f < frames; ++f) {
+    render::DemoFrame content = buildRenderScene(src, f);
+    content.scene.camera = render::chooseCamera(o.viewer.camera, content.cameras, content.scene.camera);
+    sink->write(renderer.render(content.scene));
+    bar.update(f + 1);
+  }
+  sink->close();
+  bar.finish();
+  std::cout << "geppetto view: wrote the preview to " << std::filesystem::absolute(sink->description()).string() << "\n";
+  return kOk;
+}
+
+int runView(ViewOptions o) {
+  RenderSource src = openRenderSource(o.scene);
+  const glm::ivec2 size = parseSize(o.size);
+  o.viewer.width = size.x;
+  o.viewer.height = size.y;
+  if (!o.common.frames.empty()) o.viewer.startFrame = parseFrames(o.common.frames, src.frameCount).first;
+  if (!gui::displayNamed()) return preview(src, o, "there is no display (DISPLAY is not set)");
+  SourceModel model(src);
+  try {
+    return gui::runViewer(model, o.viewer);
+  } catch (const gui::DisplayUnavailable& e) {
+    return preview(src, o, e.what());
+  }
+}
+
+}  // namespace
+
+GP_COMMAND("view", "Open the viewer on a scene (without a display: render a short preview)",
+           [](CLI::App& sub) -> std::function<int()> {
+             auto o = std::make_shared<ViewOptions>();
+             sub.add_option("scene", o->scene, "Scene file (omit for the built-in demo scene)");
+             addCommonOptions(sub, o->common, kFrames | kOut);
+             sub.add_option("--camera", o->viewer.camera, "Initial camera: NAME, follow:ACTOR or face:ACTOR");
+             sub.add_option("--size", o->size, "Window size WxH in pixels (default 1280x800)");
+             sub.add_flag("--play", o->viewer.startPlaying, "Start playing");
+             sub.add_option("--quit-after", o->viewer.quitAfterSeconds, "Close after SECONDS (scripted tests)");
+             sub.add_option("--quit-after-frames", o->viewer.quitAfterFrames, "Close after N UI frames (scripted tests)");
+             sub.add_option("--screenshot", o->viewer.screenshotPath, "Write the last UI frame to this PNG on closing");
+             sub.add_flag("--log-events", o->viewer.logEvents, "Print widget positions and picks on stdout (for scripts)");
+             return [o] { return runView(*o); };
+           });
+
+}  // namespace gp::cli
+#endif

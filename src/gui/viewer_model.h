@@ -1,0 +1,43 @@
+#pragma once
+// What the viewer shows and whom it tells about clicks: the lead implements this over the
+// simulation (world, mannequins, frame cache); the viewer itself holds no behaviour. Every call
+// is made on the UI thread, once per UI frame at most.
+#include <optional>
+#include <string>
+
+#include "gui/render/camera_rig.h"
+#include "gui/render/picker.h"
+#include "gui/render/render_scene.h"
+
+namespace gp::gui {
+
+class ViewerModel {
+ public:
+  virtual ~ViewerModel() = default;
+  virtual std::string title() const = 0;   // window title and menu label
+  virtual int frameCount() const = 0;      // scene length, frames, >= 1
+  virtual double framesPerSecond() const = 0;
+  // Frames [0, n) that can be shown without computing (drawn on the timeline bar; playback
+  // waits at n). Default: all.
+  virtual int framesReady() const { return frameCount(); }
+  // Background work for about `budgetSeconds` of this UI frame (compute stale frames in slices,
+  // or poll a worker thread). `currentFrame` is the frame being looked at.
+  virtual void update(int currentFrame, double budgetSeconds) {
+    (void)currentFrame;
+    (void)budgetSeconds;
+  }
+  // What to draw at `frame`: items, lines, background, grid; the camera is set by the viewer.
+  // `cameras`: the scene's named cameras and the actors' poses (follow:/face: cameras).
+  virtual void buildFrame(int frame, render::RenderScene& scene, render::CameraTargets& cameras) = 0;
+  // Extra menus inside the main menu bar (ImGui::BeginMenu...), and extra windows/popups.
+  virtual void drawMenus() {}
+  virtual void drawWindows(int currentFrame) { (void)currentFrame; }
+  // A click in the 3D view (button 0 left, 1 right): the item hit, if any, and the ground point
+  // (y = 0) under the cursor, if it is on the ground.
+  virtual void onClick(int frame, int button, const std::optional<render::PickHit>& hit,
+                       const std::optional<glm::vec3>& ground) {
+    (void)frame, (void)button, (void)hit, (void)ground;
+  }
+};
+
+}  // namespace gp::gui
