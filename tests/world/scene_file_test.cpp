@@ -565,3 +565,10 @@ TEST(SceneFile, AssetPathsResolveAgainstTheSceneThenTheRepository) {
   EXPECT_EQ(fs::path(gp::resolveAssetPath(s, "nowhere/x.obj")), tmp.path / "nowhere" / "x.obj");
   EXPECT_EQ(gp::resolveAssetPath(s, "/abs/x.obj"), "/abs/x.obj");
 }
+
+TEST(SceneFile, DocumentationListsEveryParameter) {
+  const std::string doc = readFile(fs::path(GEPPETTO_SOURCE_DIR) / "docs" / "scene-format.md");
+  ASSERT_FALSE(doc.empty());
+  for (auto table : {gp::attentionParams(), gp::walkingParams()})
+    for (const auto& p : table) EXPECT_NE(doc.find("| `" + std::string(p.name) + "` |"), std::string::npos) << p.name;
+}
