@@ -40,7 +40,7 @@ struct Registrar {
 };
 #define GP_CAT2(a, b) a##b
 #define GP_CAT(a, b) GP_CAT2(a, b)
-#define GP_COMMAND(name, help, setup) static ::gp::cli::Registrar GP_CAT(gp_cmd_, __LINE__)({name, help, setup})
+#define GP_COMMAND(name, help, ...) static ::gp::cli::Registrar GP_CAT(gp_cmd_, __LINE__)({name, help, __VA_ARGS__})
 
 int run(int argc, char** argv);
 
