@@ -159,20 +159,19 @@ class App {
     }
     const bool overUi = io.WantCaptureMouse;
     for (int b = 0; b < 3; ++b)
-      if (io.MouseClicked[b] && !overUi && inView(io.MousePos) && dragButton_ < 0) {
-        dragButton_ = b;
-        dragDistance_ = 0.0f;
-      }
+      if (io.MouseClicked[b] && !overUi && inView(io.MousePos) && dragButton_ < 0) dragButton_ = b;
     if (dragButton_ >= 0) {
+      // A press that moves less than 3 pixels from where it started is a click, not a drag.
+      // The delta of the press frame itself is the jump to the press point, so it is skipped.
       const ImVec2 d = io.MouseDelta;
-      dragDistance_ += std::abs(d.x) + std::abs(d.y);
-      if (dragDistance_ > 3.0f && (d.x != 0.0f || d.y != 0.0f)) {
+      const bool dragging = io.MouseDragMaxDistanceSqr[dragButton_] > 9.0f;
+      if (dragging && !io.MouseClicked[dragButton_] && (d.x != 0.0f || d.y != 0.0f)) {
         takeOverCamera();
         const bool pan = dragButton_ != 0 || io.KeyShift;
         orbit_ = pan ? render::orbitPan(orbit_, d.x, d.y, viewSize().y) : render::orbitRotate(orbit_, d.x, d.y);
       }
       if (io.MouseReleased[dragButton_]) {
-        if (dragDistance_ <= 3.0f && (dragButton_ == 0 || dragButton_ == 1)) click(dragButton_, io.MousePos);
+        if (!dragging && (dragButton_ == 0 || dragButton_ == 1)) click(dragButton_, io.MouseClickedPos[dragButton_]);
         dragButton_ = -1;
       }
     }
@@ -357,7 +356,6 @@ class App {
   int layoutFrames_ = 0;
   uint32_t selected_ = 0;
   int dragButton_ = -1;
-  float dragDistance_ = 0.0f;
   float menuH_ = 19.0f, timelineH_ = 60.0f;
   double uiFps_ = 60.0;
   std::string glInfo_;
