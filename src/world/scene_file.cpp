@@ -271,7 +271,8 @@ ShapeDesc Reader::shape(const json& j, const std::string& path) const {
   keys(j, path, {"box", "cylinder", "sphere", "mesh"});
   if (j.size() != 1) fail(path, "expected exactly one of 'box', 'cylinder', 'sphere', 'mesh', got " + std::to_string(j.size()));
   ShapeDesc s;
-  const auto& [key, v] = *j.items().begin();
+  const std::string key = j.begin().key();
+  const json& v = j.begin().value();
   const std::string p = join(path, key);
   const double maxSize = 2 * SceneLimits::maxCoordinate;
   if (key == "box") {
