@@ -592,7 +592,7 @@ void saveBvhFrames(const std::string& path, const Skeleton& s, const std::vector
 void saveBvh(const std::string& path, const MotionClip& clip, double fps, const BvhWriteOptions& o) {
   if (clip.empty()) throw Error(path + ": the clip has no keys");
   if (!(fps > 0)) throw Error(path + ": fps must be positive");
-  const int n = std::max(1, static_cast<int>(std::floor(clip.duration() * fps + 1e-6)) + 1);
+  const int n = std::max(1, static_cast<int>(std::floor(clip.duration() * fps + 1e-3)) + 1);  // 1e-3: float durations
   std::vector<Pose> frames(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) clip.sample(clip.startTime() + static_cast<float>(i / fps), frames[static_cast<size_t>(i)]);
   saveBvhFrames(path, clip.skeleton(), frames, 1.0 / fps, o);
