@@ -13,6 +13,8 @@ namespace {
 
 // Horizontal distances below this (m) are treated as this, so angles' tangents and rates stay finite.
 constexpr float kMinHorizontal = 1e-3f;
+// The LOT fielder's desired position is reached in no less than this (s).
+constexpr float kMinReachTime = 0.02f;
 
 glm::vec2 xz(glm::vec3 v) { return {v.x, v.z}; }
 
@@ -94,7 +96,7 @@ glm::vec3 LotFielder::desiredVelocity(const BallObservation& ball, glm::vec3 fie
   if (predictPosition({ball.position, ball.velocity}, ball.acceleration, t).y < eye.y) {
     const auto tau = timeToLevel(ball.position.y, ball.velocity.y, ball.acceleration.y, eye.y);
     if (!tau) return glm::vec3(d.x, 0.0f, d.y) / p_.lookahead;  // already below: close on it
-    t = std::clamp(*tau, 1e-3f, p_.lookahead);
+    t = std::clamp(*tau, 0.0f, p_.lookahead);
   }
   const glm::vec3 pb = predictPosition({ball.position, ball.velocity}, ball.acceleration, t);
   const OpticalState now = opticalState(ball, eye, fielderVel);
@@ -108,7 +110,8 @@ glm::vec3 LotFielder::desiredVelocity(const BallObservation& ball, glm::vec3 fie
   const float height = std::max(pb.y - eye.y, 0.0f);
   const float zfd = zb - height / (tanPsiD * std::sqrt(tanAlphaD * tanAlphaD + 1.0f));
   const float xfd = xb - tanAlphaD * (zb - zfd);
-  const glm::vec2 v = (xfd * side_ + zfd * ref_) / t;
+  // Reach it in t, but never divide a last millimetre by a vanishing t (a velocity spike).
+  const glm::vec2 v = (xfd * side_ + zfd * ref_) / std::max(t, kMinReachTime);
   return glm::vec3(v.x, 0.0f, v.y);
 }
 

@@ -48,7 +48,8 @@ struct LotParams {
 // x_fd = x_b - tan alpha_d (z_b - z_fd) (in the reference frame: z along the reference
 // direction). The velocity that gets there in t is the output. When the predicted ball would be
 // below eye height at t (the last moments of the flight), the look-ahead shrinks to the predicted
-// time of its eye-height crossing, where the formula puts the fielder under the ball.
+// time of its eye-height crossing, where the formula puts the fielder under the ball (and the
+// velocity is the displacement over at least 0.02 s, so the last step has no spike).
 class LotFielder {
  public:
   explicit LotFielder(float eyeHeight = 1.6f, LotParams params = {});
