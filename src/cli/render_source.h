@@ -1,18 +1,21 @@
 #pragma once
 // The seam between a scene and the renderer, shared by `geppetto render` and `geppetto view`:
-// what there is to draw (length, frame rate) and the RenderScene of one frame. Today only the
-// built-in demo scene is drawn; connecting scene files means filling RenderScene from the World
-// and the mannequins in buildRenderScene.
+// what there is to draw (length, frame rate) and the RenderScene of one frame: a scene file's
+// World objects and mannequins at that frame, or the built-in demo when no scene is given.
 #ifdef GEPPETTO_HAVE_GUI
 #include <glm/glm.hpp>
+#include <memory>
 #include <string>
 
 #include "gui/render/demo_scene.h"
 
 namespace gp::cli {
 
+struct SceneDrawState;  // a running Simulation plus the meshes built for it
+
 struct RenderSource {
   std::string scenePath;  // empty = the built-in demo
+  std::shared_ptr<SceneDrawState> state;
   int frameCount = render::kDemoFrameCount;
   double fps = render::kDemoFps;  // frames per second
 };

@@ -104,7 +104,8 @@ std::vector<BodyPart> buildBodyMesh(const Skeleton& s, const BodyColours& c, int
   add(part("spine", Role::Spine, c.shirt), v0, off(Role::Chest), 0.105f, glm::vec3(1, 1, 0.75f));
   add(part("chest", Role::Chest, c.shirt), glm::vec3(-0.08f, 0.10f, 0) * k, glm::vec3(0.08f, 0.10f, 0) * k, 0.11f, glm::vec3(1, 1, 0.75f));
   add(part("neck", Role::Neck, c.skin), v0, off(Role::Head), 0.045f);
-  add(part("head", Role::Head, c.skin), glm::vec3(0, 0.085f, 0.015f) * k, glm::vec3(0, 0.085f, 0.015f) * k, 0.10f, glm::vec3(0.85f, 1.05f, 1.0f));
+  // The head sits back from the eye joints so the eyes stand proud of the face (visible in close-ups).
+  add(part("head", Role::Head, c.skin), glm::vec3(0, 0.085f, -0.01f) * k, glm::vec3(0, 0.085f, -0.01f) * k, 0.10f, glm::vec3(0.85f, 1.05f, 0.9f));
   for (int side = 0; side < 2; ++side) {
     const std::string p = side == 0 ? "left_" : "right_";
     const Role eye = side == 0 ? Role::LeftEye : Role::RightEye;
