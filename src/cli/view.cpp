@@ -70,6 +70,9 @@ int preview(const RenderSource& src, const ViewOptions& o, const std::string& wh
 }
 
 int runView(ViewOptions o) {
+  // No scene named: the default scene (the street), as `geppetto` with no arguments promises.
+  if (o.scene.empty()) o.scene = std::string(GEPPETTO_SOURCE_DIR) + "/assets/scenes/street.json";
+  if (o.scene == "demo") o.scene.clear();
   RenderSource src = openRenderSource(o.scene);
   const glm::ivec2 size = parseSize(o.size);
   o.viewer.width = size.x;
@@ -89,7 +92,7 @@ int runView(ViewOptions o) {
 GP_COMMAND("view", "Open the viewer on a scene (without a display: render a short preview)",
            [](CLI::App& sub) -> std::function<int()> {
              auto o = std::make_shared<ViewOptions>();
-             sub.add_option("scene", o->scene, "Scene file (omit for the built-in demo scene)");
+             sub.add_option("scene", o->scene, "Scene file (default: assets/scenes/street.json; \"demo\" for the built-in demo)");
              addCommonOptions(sub, o->common, kFrames | kOut);
              sub.add_option("--camera", o->viewer.camera, "Initial camera: NAME, follow:ACTOR or face:ACTOR");
              sub.add_option("--size", o->size, "Window size WxH in pixels (default 1280x800)");
