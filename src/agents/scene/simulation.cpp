@@ -83,7 +83,16 @@ Simulation::Simulation(const SceneDescription& scene, const SimulationOptions& o
     actors_.push_back(std::make_unique<Actor>(actorsBundle.child(a.id), body, a));
   }
   world_->addAgents();
-  for (auto& a : actors_) timeline_->add<BumpDetector>(*a, *world_, *events_);
+  // Each actor's agents, in pipeline order (phases order them within a frame; this order only
+  // breaks ties inside a phase). Behaviour families add their agents here, one call each.
+  for (size_t i = 0; i < actors_.size(); ++i) {
+    Actor& a = *actors_[i];
+    const ActorDesc& d = scene.actors[i];
+    (void)d;
+    // [attention] perception + attention agents for `a`
+    // [mannequin] the mannequin agent for `a`
+    timeline_->add<BumpDetector>(a, *world_, *events_);
+  }
   for (const std::string& s : opts.sets) applySet(s, 0);
 }
 
@@ -115,6 +124,54 @@ nlohmann::json quat(const glm::quat& q) {
   auto r = [](float x) { return std::round(static_cast<double>(x) * 1e6) / 1e6; };
   return nlohmann::json::array({r(q.x), r(q.y), r(q.z), r(q.w)});
 }
+template <class T>
+const T* commValue(const CommBundle* b, std::string_view name) {
+  if (!b) return nullptr;
+  CommBase* c = b->find(name);
+  if (!c || !c->hasValue() || c->type() != typeid(T)) return nullptr;
+  return static_cast<Comm<T>*>(c)->ptr();
+}
+double deg(double v) { return std::round(v * 1e4) / 1e4; }
+
+// The fields the attention manager and the mannequin publish (docs/dump-format.md); absent while
+// the agents that publish them are not there.
+void addGazeAndBody(nlohmann::json& j, const Actor& a, const World& w) {
+  using nlohmann::json;
+  const CommBundle* gaze = a.bundle().findChild("gaze");
+  const CommBundle* body = a.bundle().findChild("body");
+  if (const int* kind = commValue<int>(gaze, "focus_kind")) {
+    const int* obj = commValue<int>(gaze, "focus_object");
+    const glm::vec3* pt = commValue<glm::vec3>(gaze, "focus_point");
+    if (*kind == 1 && obj && *obj >= 0 && static_cast<size_t>(*obj) < w.size()) j["focus"] = json{{"object", w.object(static_cast<uint32_t>(*obj)).id()}};
+    else if (*kind == 2 && pt) j["focus"] = json{{"location", vec(*pt)}};
+    else if (*kind == 3 && pt) j["focus"] = json{{"local", vec(*pt)}};
+    else j["focus"] = nullptr;
+  }
+  if (auto* f = commValue<glm::vec3>(gaze, "fixation")) j["fixation"] = vec(*f);
+  if (auto* g = commValue<glm::vec3>(body, "gaze_dir")) j["gaze_dir"] = vec(*g);
+  const double* hy = commValue<double>(gaze, "head_yaw");
+  const double* hp = commValue<double>(gaze, "head_pitch");
+  if (hy && hp) j["head"] = json{{"yaw", deg(*hy)}, {"pitch", deg(*hp)}};
+  if (auto* sy = commValue<double>(gaze, "shoulder_yaw")) j["shoulders"] = json{{"yaw", deg(*sy)}};
+  if (auto* look = commValue<int>(gaze, "look"); look && *look > 0) j["look"] = *look == 1 ? "glance" : "gaze";
+  static const char* sources[] = {nullptr, "immediate", "monitor", "search", "undirected_forward", "undirected_object", "undirected_random"};
+  if (auto* src = commValue<int>(gaze, "look_source"); src && *src > 0 && *src < 7) j["look_source"] = sources[*src];
+  if (auto* aware = commValue<std::vector<int32_t>>(gaze, "aware")) {
+    json ids = json::array();
+    for (int32_t i : *aware)
+      if (i >= 0 && static_cast<size_t>(i) < w.size()) ids.push_back(w.object(static_cast<uint32_t>(i)).id());
+    j["aware"] = ids;
+  }
+  json eff = json::object(), ori = json::object();
+  for (const char* n : {"head", "left_hand", "right_hand", "left_foot", "right_foot"})
+    if (auto* p = commValue<glm::vec3>(body, n)) eff[n] = vec(*p);
+  for (const char* n : {"head", "left_hand", "right_hand"})
+    if (auto* q = commValue<glm::quat>(body, std::string(n) + "_orientation")) ori[n] = quat(*q);
+  if (!eff.empty()) j["effectors"] = eff;
+  if (!ori.empty()) j["effector_orientations"] = ori;
+  if (auto* planted = commValue<std::string>(body, "planted"); planted && !planted->empty()) j["planted"] = *planted;
+}
+
 }  // namespace
 
 nlohmann::json Simulation::frameRecord() const {
@@ -130,6 +187,7 @@ nlohmann::json Simulation::frameRecord() const {
     j["yaw"] = std::round(static_cast<double>(a->yawDeg()) * 1e4) / 1e4;
     j["speed"] = std::round(static_cast<double>(glm::length(*a->body().velocity.ptr())) * 1e6) / 1e6;
     j["state"] = *a->state.ptr();
+    addGazeAndBody(j, *a, *world_);
     actors[a->id()] = j;
   }
   rec["actors"] = actors;
