@@ -37,6 +37,16 @@ size_t req(const Skeleton& s, Role r) {
   return static_cast<size_t>(j);
 }
 
+// True when `s` is `m` joint for joint: same count, parents, roles and offsets (within 0.1 mm).
+bool sameMannequin(const Skeleton& s, const Skeleton& m) {
+  if (s.size() != m.size()) return false;
+  for (int i = 0; i < s.size(); ++i) {
+    if (s[i].parent != m[i].parent || s[i].role != m[i].role) return false;
+    if (i > 0 && glm::distance(s[i].offset, m[i].offset) > 1e-4f) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 float mannequinHipHeight(const Skeleton& m) {
@@ -188,6 +198,21 @@ MotionClip importMotion(const std::string& path, const std::vector<RigMapping>& 
     mapped = applyRigMapping(b.skeleton(), *m);
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
+  }
+  if (sameMannequin(mapped, mannequin)) {
+    // The file is already on this mannequin (one of the project's own motions, or an export):
+    // retargeting would only lose detail (it removes the clip's mean head and hand rotation), so
+    // the keys are taken as they are, the pelvis moved from the file's floor frame to the root frame.
+    const glm::vec3 hip(0, mannequinHipHeight(mannequin), 0);
+    MotionClip out(mannequin);
+    for (int k = 0; k < b.clip.keyCount(); ++k) {
+      Pose p = b.clip.keyPose(k);
+      p.translation[0] -= hip;
+      for (int j = 1; j < p.size(); ++j) p.translation[static_cast<size_t>(j)] = mannequin[j].offset;
+      out.addKey(b.clip.keyTime(k), std::move(p));
+    }
+    if (report) *report = RetargetReport{1.0f, mannequin.legLength(), 0};
+    return out;
   }
   MotionClip src(mapped);
   for (int k = 0; k < b.clip.keyCount(); ++k) src.addKey(b.clip.keyTime(k), b.clip.keyPose(k));

@@ -38,6 +38,8 @@ MotionClip retargetToMannequin(const MotionClip& source, const Skeleton& mannequ
 float mannequinHipHeight(const Skeleton& mannequin);
 
 // Loads a BVH file and retargets it: `rig` names a mapping (from `rigs`), or "" to detect one.
+// A file whose skeleton is `mannequin` itself (the project's motions, exports) is not retargeted:
+// its keys are used as they are, the pelvis moved into the root frame.
 // Throws gp::Error when the file is bad or no mapping fits (naming the file and the rigs tried).
 MotionClip importMotion(const std::string& bvhPath, const std::vector<RigMapping>& rigs, const std::string& rig = "",
                         const Skeleton& mannequin = Skeleton::mannequin(), const BvhOptions& options = {},

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "agents/body/mannequin_agent.h"
 #include "agents/scene/bump_detector.h"
 #include "world/mesh.h"
 
@@ -91,6 +92,7 @@ Simulation::Simulation(const SceneDescription& scene, const SimulationOptions& o
     (void)d;
     // [attention] perception + attention agents for `a`
     // [mannequin] the mannequin agent for `a`
+    addMannequinAgent(*timeline_, a, scene, d);
     timeline_->add<BumpDetector>(a, *world_, *events_);
   }
   for (const std::string& s : opts.sets) applySet(s, 0);

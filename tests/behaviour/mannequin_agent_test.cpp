@@ -1,0 +1,244 @@
+// The mannequin agent: it stands where its body object is, plays the scene's clips, turns its head
+// and eyes as the attention manager's comms say, and publishes the body comms of the contract.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "agents/body/mannequin_agent.h"
+#include "agents/scene/simulation.h"
+#include "mannequin/retarget.h"
+
+namespace gp {
+namespace {
+
+SceneDescription sceneFrom(const std::string& json) { return parseSceneText(json, "test.json"); }
+
+template <class T>
+const T& body(const Simulation& sim, const std::string& actor, const std::string& name) {
+  return *sim.findActor(actor)->bundle().child("body").get<T>(name).ptr();
+}
+
+MannequinAgent& agentOf(Simulation& sim, const std::string& id) {
+  return static_cast<MannequinAgent&>(*sim.timeline().findAgent("mannequin." + id));
+}
+
+nlohmann::json sidecar(const std::string& name) {
+  std::ifstream f(std::string(GEPPETTO_SOURCE_DIR) + "/motions/" + name + ".json");
+  return nlohmann::json::parse(f);
+}
+glm::vec3 v3(const nlohmann::json& j) { return glm::vec3(j[0].get<float>(), j[1].get<float>(), j[2].get<float>()); }
+
+// An agent that runs before the mannequin (the attention manager's phase) and records the eyes it
+// sees: in frame 0 that is the value from before frame 0.
+struct EyesReader final : Agent {
+  const Comm<glm::vec3>& eyes;
+  std::vector<glm::vec3> seen;
+  explicit EyesReader(const Comm<glm::vec3>& e) : Agent("test.eyes_reader"), eyes(e) {}
+  Phase phase() const override { return Phase::Attention; }
+  void advanceFrame(const FrameContext&) override { seen.push_back(*eyes.ptr()); }
+};
+
+TEST(MannequinAgent, StandsOnItsBodyObjectFacingItsHeadingWithValuesBeforeFrameZero) {
+  Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 25, "frames": 10,
+    "actors": [{"id": "anna", "position": [2, 0, 3], "yaw": 90}]})"));
+  auto& reader = sim.timeline().add<EyesReader>(sim.findActor("anna")->bundle().child("body").get<glm::vec3>("eyes"));
+  sim.timeline().goTo(0);
+  ASSERT_EQ(reader.seen.size(), 1u);
+  // What a reader sees in frame 0 (the value before frame 0) is the standing pose's.
+  EXPECT_LT(glm::distance(reader.seen[0], body<glm::vec3>(sim, "anna", "eyes")), 1e-6f);
+  auto check = [&](const char* when) {
+    SCOPED_TRACE(when);
+    const glm::vec3 eyes = body<glm::vec3>(sim, "anna", "eyes");
+    EXPECT_NEAR(eyes.y, 1.66f, 0.02f);
+    // Facing +x (yaw 90): the eyes are in front of the body, i.e. at larger x.
+    EXPECT_NEAR(eyes.x, 2.0f + 0.085f + 0.02f, 0.01f);
+    EXPECT_NEAR(eyes.z, 3.0f, 1e-4f);
+    for (const char* foot : {"left_foot", "right_foot"}) EXPECT_NEAR(body<glm::vec3>(sim, "anna", foot).y, 0.0f, 2e-3f) << foot;
+    // +x is the actor's left before turning; turned 90 deg about +y its left is -z.
+    EXPECT_LT(body<glm::vec3>(sim, "anna", "left_hand").z, 2.9f);
+    EXPECT_GT(body<glm::vec3>(sim, "anna", "right_hand").z, 3.1f);
+    EXPECT_NEAR(body<glm::vec3>(sim, "anna", "pelvis").y, 0.97f, 1e-4f);
+    const glm::vec3 g = body<glm::vec3>(sim, "anna", "gaze_dir");
+    EXPECT_NEAR(g.x, 1.0f, 1e-4f);
+    EXPECT_EQ(body<glm::vec3>(sim, "anna", "head"), eyes);
+    const BodyPose& p = body<BodyPose>(sim, "anna", "pose");
+    EXPECT_NEAR(p.root.translation.y, 0.97f, 1e-5f);
+    EXPECT_NEAR(glm::distance(p.root.translation, glm::vec3(2, 0.97f, 3)), 0.0f, 1e-5f);
+  };
+  check("frame 0");
+  sim.timeline().goTo(5);
+  check("frame 5");
+}
+
+TEST(MannequinAgent, PlaysDrinkAndTheHandReachesTheCanWhereTheActorStands) {
+  // Placed at (1, 0, -2) facing -x (yaw -90): the sidecar's positions, given in the clip's floor
+  // frame, must come out turned and moved with the actor.
+  Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 30, "frames": 170,
+    "actors": [{"id": "anna", "position": [1, 0, -2], "yaw": -90,
+                "play": [{"time": 0, "motion": "motions/drink.bvh"}]}]})"));
+  const auto j = sidecar("drink");
+  const glm::quat q = glm::angleAxis(glm::radians(-90.0f), glm::vec3(0, 1, 0));
+  const glm::vec3 at(1, 0, -2);
+  for (const auto& c : j["contacts"]) {
+    const int f = c["frame"].get<int>();  // the clip and the scene are both 30 fps
+    sim.timeline().goTo(f);
+    const glm::vec3 want = at + q * v3(c["position"]);
+    const glm::vec3 got = body<glm::vec3>(sim, "anna", c["effector"].get<std::string>());
+    EXPECT_LT(glm::distance(got, want), 0.005f) << c.dump();
+  }
+  // Every frame is the clip placed by the root: joint positions agree with the clip's own FK.
+  const MotionClip clip = importMotion(std::string(GEPPETTO_SOURCE_DIR) + "/motions/drink.bvh", loadRigMappings());
+  const Skeleton m = Skeleton::mannequin();
+  const RigidTransform root{q, at + glm::vec3(0, 0.97f, 0)};
+  std::vector<RigidTransform> w;
+  for (int f = 0; f < 163; f += 9) {
+    sim.timeline().goTo(f);
+    body<BodyPose>(sim, "anna", "pose").worldTransforms(m, w);
+    const auto want = jointPositions(m, clip.sample(static_cast<float>(f / 30.0)), root);
+    for (size_t i = 0; i < want.size(); ++i) EXPECT_LT(glm::distance(w[i].translation, want[i]), 1e-4f) << f << " joint " << i;
+  }
+  // The planted feet stay on the ground while drinking.
+  sim.timeline().goTo(100);
+  EXPECT_NEAR(body<glm::vec3>(sim, "anna", "left_foot").y, 0.0f, 0.01f);
+}
+
+TEST(MannequinAgent, ActorsPlayingOneFileShareOneClip) {
+  Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 25, "frames": 50,
+    "actors": [{"id": "a", "play": [{"time": 0, "motion": "motions/catch.bvh"}]},
+               {"id": "b", "position": [3, 0, 0], "play": [{"time": 1, "motion": "motions/catch.bvh", "loop": true}]}]})"));
+  const auto& pa = agentOf(sim, "a").player().plays();
+  const auto& pb = agentOf(sim, "b").player().plays();
+  ASSERT_EQ(pa.size(), 2u);  // standing underneath, then the clip
+  ASSERT_EQ(pb.size(), 2u);
+  EXPECT_EQ(pa[1].clip.get(), pb[1].clip.get());
+  EXPECT_EQ(pb[1].mode, Playback::Loop);
+  EXPECT_FLOAT_EQ(pb[1].start, 1.0f);
+}
+
+TEST(MannequinAgent, AClipStartingLaterFadesInFromStanding) {
+  Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 30, "frames": 90,
+    "actors": [{"id": "a", "play": [{"time": 1, "motion": "motions/catch.bvh"}]}]})"));
+  const MotionClip clip = importMotion(std::string(GEPPETTO_SOURCE_DIR) + "/motions/catch.bvh", loadRigMappings());
+  const Skeleton m = Skeleton::mannequin();
+  const RigidTransform root{glm::quat(1, 0, 0, 0), glm::vec3(0, 0.97f, 0)};
+  auto handAt = [&](int f) {
+    sim.timeline().goTo(f);
+    return body<glm::vec3>(sim, "a", "left_hand");
+  };
+  const glm::vec3 rest = handAt(10);
+  // Before the start: standing. A quarter of a second after: the clip's own pose.
+  EXPECT_LT(glm::distance(handAt(29), rest), 1e-5f);
+  const glm::vec3 clipHand = forwardKinematics(m, clip.sample(0.5f), root)[static_cast<size_t>(m.joint(Role::LeftHand))].apply(glm::vec3(-0.02f, -0.085f, 0));
+  EXPECT_LT(glm::distance(handAt(45), clipHand), 1e-4f);
+  // Half-way through the fade the hand is between the two, not at either.
+  const glm::vec3 mid = handAt(34);
+  const glm::vec3 clipMid = forwardKinematics(m, clip.sample(4.0f / 30), root)[static_cast<size_t>(m.joint(Role::LeftHand))].apply(glm::vec3(-0.02f, -0.085f, 0));
+  ASSERT_GT(glm::distance(clipMid, rest), 0.01f);  // the clip does not start from the rest pose
+  EXPECT_GT(glm::distance(mid, rest), 1e-3f);
+  EXPECT_GT(glm::distance(mid, clipMid), 1e-3f);
+}
+
+TEST(MannequinAgent, ABadMotionNamesTheActorAndThePlayEntry) {
+  try {
+    Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 25, "frames": 50,
+      "actors": [{"id": "zed", "play": [{"time": 0, "motion": "motions/drink.bvh"}, {"time": 1, "motion": "no/such/clip.bvh"}]}]})"));
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("actor 'zed': play[1].motion"), std::string::npos) << m;
+    EXPECT_NE(m.find("clip.bvh"), std::string::npos) << m;
+  }
+}
+
+// The attention manager's comms, made by hand (as the attention manager would declare them).
+struct FakeGaze {
+  Comm<double>& yaw;
+  Comm<double>& pitch;
+  Comm<double>& shoulder;
+  Comm<bool>& onTarget;
+  Comm<glm::vec3>& fixation;
+  explicit FakeGaze(Actor& a)
+      : yaw(a.bundle().child("gaze").addContinuous<double>("head_yaw", 0.0)),
+        pitch(a.bundle().child("gaze").addContinuous<double>("head_pitch", 0.0)),
+        shoulder(a.bundle().child("gaze").addContinuous<double>("shoulder_yaw", 0.0)),
+        onTarget(a.bundle().child("gaze").addContinuous<bool>("eyes_on_target", false)),
+        fixation(a.bundle().child("gaze").addContinuous<glm::vec3>("fixation", glm::vec3(0, 1.6f, 10))) {}
+};
+
+TEST(MannequinAgent, HeadTorsoAndEyesFollowTheGazeComms) {
+  Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 25, "frames": 5,
+    "actors": [{"id": "anna", "yaw": 0}]})"));
+  FakeGaze g(*sim.findActor("anna"));
+  const Skeleton m = Skeleton::mannequin();
+  auto headYawDeg = [&] {
+    const glm::vec3 f = body<glm::quat>(sim, "anna", "head_orientation") * glm::vec3(0, 0, 1);
+    return glm::degrees(std::atan2(f.x, f.z));
+  };
+  auto chestYawDeg = [&] {
+    std::vector<RigidTransform> w;
+    body<BodyPose>(sim, "anna", "pose").worldTransforms(m, w);
+    const glm::vec3 f = w[static_cast<size_t>(m.joint(Role::Chest))].rotation * glm::vec3(0, 0, 1);
+    return glm::degrees(std::atan2(f.x, f.z));
+  };
+  sim.timeline().goTo(2);
+  EXPECT_NEAR(headYawDeg(), 0.0, 1e-3);
+  // Head 60 deg to the left, shoulders 20: the chest turns 20, the head 60 in all.
+  g.yaw.setInitial(60.0);
+  g.shoulder.setInitial(20.0);
+  sim.timeline().goTo(2);
+  EXPECT_NEAR(chestYawDeg(), 20.0, 0.5);
+  EXPECT_NEAR(headYawDeg(), 60.0, 0.5);
+  // Beyond the neck's and head's reach the head stops at their limits (40 + 45 deg) over the torso.
+  g.yaw.setInitial(90.0);
+  g.shoulder.setInitial(0.0);
+  sim.timeline().goTo(2);
+  EXPECT_NEAR(headYawDeg(), 85.0, 0.5);
+  // Pitch up 20 deg: the head's forward axis points up.
+  g.yaw.setInitial(0.0);
+  g.pitch.setInitial(20.0);
+  sim.timeline().goTo(2);
+  {
+    const glm::vec3 f = body<glm::quat>(sim, "anna", "head_orientation") * glm::vec3(0, 0, 1);
+    EXPECT_NEAR(glm::degrees(std::asin(f.y)), 20.0, 0.5);
+  }
+  // Eyes on a point to the front right and a little low: gaze_dir points from the eyes at it.
+  g.pitch.setInitial(0.0);
+  g.onTarget.setInitial(true);
+  g.fixation.setInitial(glm::vec3(-1.0f, 1.2f, 3.0f));
+  sim.timeline().goTo(2);
+  {
+    const glm::vec3 eyes = body<glm::vec3>(sim, "anna", "eyes");
+    const glm::vec3 want = glm::normalize(glm::vec3(-1.0f, 1.2f, 3.0f) - eyes);
+    EXPECT_GT(glm::dot(body<glm::vec3>(sim, "anna", "gaze_dir"), want), std::cos(glm::radians(1.0f)));
+    EXPECT_FALSE(body<bool>(sim, "anna", "eyes_clamped"));
+  }
+  // A point behind the head: the eyes stop at their limit and say so.
+  g.fixation.setInitial(glm::vec3(-3.0f, 1.6f, -1.0f));
+  sim.timeline().goTo(2);
+  EXPECT_TRUE(body<bool>(sim, "anna", "eyes_clamped"));
+  {
+    const glm::vec3 d = body<glm::vec3>(sim, "anna", "gaze_dir");
+    EXPECT_NEAR(glm::degrees(std::atan2(d.x, d.z)), -35.0, 1.0);
+  }
+  // Eyes off target: straight ahead in the head.
+  g.onTarget.setInitial(false);
+  sim.timeline().goTo(2);
+  EXPECT_GT(glm::dot(body<glm::vec3>(sim, "anna", "gaze_dir"), glm::vec3(0, 0, 1)), 0.9999f);
+}
+
+TEST(MannequinAgent, ScrubbingGivesTheSameBodyAsAFreshRun) {
+  const std::string text = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 120,
+    "actors": [{"id": "a", "play": [{"time": 0.5, "motion": "motions/place.bvh", "loop": true}]}]})";
+  Simulation s1(sceneFrom(text)), s2(sceneFrom(text));
+  s1.timeline().goTo(119);
+  s1.timeline().goTo(37);
+  s2.timeline().goTo(37);
+  EXPECT_EQ(s1.frameRecord().dump(), s2.frameRecord().dump());
+  const BodyPose& a = body<BodyPose>(s1, "a", "pose");
+  const BodyPose& b = body<BodyPose>(s2, "a", "pose");
+  EXPECT_EQ(std::memcmp(&a, &b, sizeof(BodyPose)), 0);
+  EXPECT_TRUE(s1.frameRecord()["actors"]["a"].contains("effectors"));
+}
+
+}  // namespace
+}  // namespace gp
