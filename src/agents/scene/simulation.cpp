@@ -1,6 +1,7 @@
 #include "agents/scene/simulation.h"
 
 #include <cmath>
+#include <map>
 
 #include "agents/body/mannequin_agent.h"
 #include "agents/scene/bump_detector.h"
@@ -14,7 +15,20 @@ namespace {
 
 glm::quat yawQuat(double deg) { return glm::angleAxis(static_cast<float>(glm::radians(deg)), glm::vec3(0, 1, 0)); }
 
-MeshPtr shapeMesh(const SceneDescription& s, const ObjectDesc& o) {
+MeshPtr buildShapeMesh(const SceneDescription& s, const ObjectDesc& o);
+
+// Objects of the same shape share one mesh (a street of identical posts builds one post).
+MeshPtr shapeMesh(const SceneDescription& s, const ObjectDesc& o, std::map<std::string, MeshPtr>& cache) {
+  const std::string key = std::to_string(o.shape.kind) + "|" + std::to_string(o.shape.box.x) + "," +
+                          std::to_string(o.shape.box.y) + "," + std::to_string(o.shape.box.z) + "|" +
+                          std::to_string(o.shape.radius) + "|" + std::to_string(o.shape.height) + "|" + o.shape.mesh;
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  MeshPtr m = buildShapeMesh(s, o);
+  cache.emplace(key, m);
+  return m;
+}
+
+MeshPtr buildShapeMesh(const SceneDescription& s, const ObjectDesc& o) {
   switch (o.shape.kind) {
     case ShapeDesc::Box: return makeBox(o.shape.box);
     case ShapeDesc::Cylinder: return makeCylinder(static_cast<float>(o.shape.radius), static_cast<float>(o.shape.height));
@@ -55,8 +69,9 @@ Simulation::Simulation(const SceneDescription& scene, const SimulationOptions& o
   events_ = std::make_unique<EventLog>(timeline_->root());
   const int last = scene.frames - 1;
 
+  std::map<std::string, MeshPtr> meshes;
   for (const ObjectDesc& o : scene.objects) {
-    PhysicalObject& obj = world_->addObject(o.id, shapeMesh(scene, o), flagsOf(o.flags), o.colour);
+    PhysicalObject& obj = world_->addObject(o.id, shapeMesh(scene, o, meshes), flagsOf(o.flags), o.colour);
     obj.position.setKey(0, o.ballistic ? o.ballistic->from : o.position);
     obj.orientation.setKey(0, yawQuat(o.yaw));
     for (const auto& [name, value] : o.features) obj.setFeature(name, value);
@@ -75,8 +90,9 @@ Simulation::Simulation(const SceneDescription& scene, const SimulationOptions& o
     }
   }
   CommBundle& actorsBundle = timeline_->root().child("actors");
+  const MeshPtr bodyMesh = makeCylinder(kBodyRadius, kBodyHeight, 12);
   for (const ActorDesc& a : scene.actors) {
-    PhysicalObject& body = world_->addObject(a.id, makeCylinder(kBodyRadius, kBodyHeight, 12),
+    PhysicalObject& body = world_->addObject(a.id, bodyMesh,
                                              ObjectFlags{.person = true, .moving = true, .avoid = true, .occluding = false},
                                              glm::vec3(0.85f, 0.75f, 0.6f));
     body.position.setKey(0, a.position);
