@@ -13,6 +13,7 @@ class StateWriter {
  public:
   explicit StateWriter(std::vector<uint8_t>& out) : out_(out) {}
   void raw(const void* p, size_t n) {
+    if (n == 0) return;  // an empty vector's data() may be null
     const auto* b = static_cast<const uint8_t*>(p);
     out_.insert(out_.end(), b, b + n);
   }
@@ -31,6 +32,7 @@ class StateReader {
  public:
   StateReader(const uint8_t* data, size_t size) : p_(data), end_(data + size) {}
   void raw(void* dst, size_t n) {
+    if (n == 0) return;
     if (static_cast<size_t>(end_ - p_) < n) throw std::logic_error("StateReader: blob too short");
     std::memcpy(dst, p_, n);
     p_ += n;
