@@ -6,6 +6,7 @@
 #include "agents/scene/simulation.h"
 #include "comms/error.h"
 #include "mannequin/body_mesh.h"
+#include "mannequin/body_pose.h"
 #include "mannequin/skeleton.h"
 
 namespace gp::cli {
@@ -47,13 +48,19 @@ render::DemoFrame buildRenderScene(const RenderSource& source, int frame) {
     if (!m) m = std::make_shared<render::Mesh>(render::MeshData{o->mesh()->positions, o->mesh()->normals, o->mesh()->indices}, o->id());
     scene.items.push_back(render::DrawItem{m, o->transform(), o->colour(), false, o->index() + 1});
   }
-  // Each mannequin in its rest pose, placed where its body stands (until motion lands).
+  // Each mannequin in the pose its mannequin agent published (actors.<id>.body.pose); the rest
+  // pose where its body stands if there is none.
   const Pose rest = Pose::rest(st.mannequin);
   const float hip = MannequinDims::forHeight(1.75f).hipHeight;
+  std::vector<RigidTransform> joints;
   for (const auto& a : sim.actors()) {
     const glm::quat q = *a->body().orientation.ptr();
-    const RigidTransform root{q, *a->body().position.ptr() + glm::vec3(0, hip, 0)};
-    const std::vector<RigidTransform> joints = forwardKinematics(st.mannequin, rest, root);
+    const CommBundle* b = a->bundle().findChild("body");
+    const CommBase* pc = b ? b->find("pose") : nullptr;
+    if (pc && pc->hasValue() && pc->type() == typeid(BodyPose))
+      static_cast<const Comm<BodyPose>*>(pc)->ptr()->worldTransforms(st.mannequin, joints);
+    else
+      forwardKinematics(st.mannequin, rest, joints, RigidTransform{q, *a->body().position.ptr() + glm::vec3(0, hip, 0)});
     for (const auto& [mesh, part] : st.body)
       scene.items.push_back(render::DrawItem{mesh, joints[static_cast<size_t>(part.joint)].matrix(), part.colour, false,
                                              a->body().index() + 1});
