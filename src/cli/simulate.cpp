@@ -5,6 +5,9 @@
 
 #include "agents/scene/simulation.h"
 #include "cli/commands.h"
+#ifdef GEPPETTO_HAVE_GUI
+#include "gui/render/progress_bar.h"
+#endif
 
 namespace gp::cli {
 namespace {
@@ -29,10 +32,20 @@ int simulate(const SimulateArgs& a) {
     if (!file) throw Error(a.dump + ": cannot open the dump file for writing");
     out = &file;
   }
+#ifdef GEPPETTO_HAVE_GUI
+  // On stderr: stdout may be the dump. Quiet when stderr is not a terminal.
+  render::ProgressBar bar("simulate", last - first + 1, stderr);
+#endif
   for (int f = first; f <= last; ++f) {
     sim.timeline().goTo(f);
     if (!a.dump.empty()) *out << sim.frameRecord().dump() << '\n';
+#ifdef GEPPETTO_HAVE_GUI
+    bar.update(f - first + 1);
+#endif
   }
+#ifdef GEPPETTO_HAVE_GUI
+  bar.finish();
+#endif
   out->flush();
   if (!*out) throw Error(a.dump + ": writing the dump failed");
   return kOk;
