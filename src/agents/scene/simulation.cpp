@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "agents/attention/attention_manager.h"
 #include "agents/body/mannequin_agent.h"
 #include "agents/scene/bump_detector.h"
 #include "world/mesh.h"
@@ -107,6 +108,7 @@ Simulation::Simulation(const SceneDescription& scene, const SimulationOptions& o
     const ActorDesc& d = scene.actors[i];
     (void)d;
     // [attention] perception + attention agents for `a`
+    addAttentionAgents(*timeline_, a, *world_, *events_, d);
     // [mannequin] the mannequin agent for `a`
     addMannequinAgent(*timeline_, a, scene, d);
     timeline_->add<BumpDetector>(a, *world_, *events_);
