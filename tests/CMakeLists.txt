@@ -28,3 +28,14 @@ if(bench_srcs)
   add_test(NAME bench_smoke COMMAND geppetto_bench --benchmark_min_time=0 --benchmark_repetitions=1)
   set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "GEPPETTO_BENCH_SMOKE=1;GEPPETTO_SHARED=${CMAKE_SOURCE_DIR}/../shared")
 endif()
+
+# libFuzzer targets for every loader (clang + GEPPETTO_SANITIZE only): tests/fuzz/CMakeLists.txt.
+if(GEPPETTO_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# test_cli runs the real command: it needs the binary built and its path.
+if(TARGET test_cli)
+  add_dependencies(test_cli geppetto)
+  target_compile_definitions(test_cli PRIVATE GEPPETTO_BINARY="$<TARGET_FILE:geppetto>")
+endif()
