@@ -13,6 +13,10 @@ namespace {
 
 SceneDescription sceneFrom(const std::string& json) { return parseSceneText(json, "test.json"); }
 
+// Attention parameters that keep an attention manager (when there is one) from turning the head
+// and shoulders, for tests of the clip alone.
+const char* kStill = R"({"keep_head_still": true, "keep_shoulders_still": true, "look_forward": 1})";
+
 template <class T>
 const T& body(const Simulation& sim, const std::string& actor, const std::string& name) {
   return *sim.findActor(actor)->bundle().child("body").get<T>(name).ptr();
@@ -40,7 +44,7 @@ struct EyesReader final : Agent {
 
 TEST(MannequinAgent, StandsOnItsBodyObjectFacingItsHeadingWithValuesBeforeFrameZero) {
   Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 25, "frames": 10,
-    "actors": [{"id": "anna", "position": [2, 0, 3], "yaw": 90}]})"));
+    "actors": [{"id": "anna", "position": [2, 0, 3], "yaw": 90, "attention": )" + std::string(kStill) + "}]}"));
   auto& reader = sim.timeline().add<EyesReader>(sim.findActor("anna")->bundle().child("body").get<glm::vec3>("eyes"));
   sim.timeline().goTo(0);
   ASSERT_EQ(reader.seen.size(), 1u);
@@ -58,8 +62,8 @@ TEST(MannequinAgent, StandsOnItsBodyObjectFacingItsHeadingWithValuesBeforeFrameZ
     EXPECT_LT(body<glm::vec3>(sim, "anna", "left_hand").z, 2.9f);
     EXPECT_GT(body<glm::vec3>(sim, "anna", "right_hand").z, 3.1f);
     EXPECT_NEAR(body<glm::vec3>(sim, "anna", "pelvis").y, 0.97f, 1e-4f);
-    const glm::vec3 g = body<glm::vec3>(sim, "anna", "gaze_dir");
-    EXPECT_NEAR(g.x, 1.0f, 1e-4f);
+    // The eyes look ahead (an attention manager may aim them somewhat, never behind).
+    EXPECT_GT(body<glm::vec3>(sim, "anna", "gaze_dir").x, 0.8f);
     EXPECT_EQ(body<glm::vec3>(sim, "anna", "head"), eyes);
     const BodyPose& p = body<BodyPose>(sim, "anna", "pose");
     EXPECT_NEAR(p.root.translation.y, 0.97f, 1e-5f);
@@ -74,7 +78,7 @@ TEST(MannequinAgent, PlaysDrinkAndTheHandReachesTheCanWhereTheActorStands) {
   // Placed at (1, 0, -2) facing -x (yaw -90): the sidecar's positions, given in the clip's floor
   // frame, must come out turned and moved with the actor.
   Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 30, "frames": 170,
-    "actors": [{"id": "anna", "position": [1, 0, -2], "yaw": -90,
+    "actors": [{"id": "anna", "position": [1, 0, -2], "yaw": -90, "attention": )" + std::string(kStill) + R"(,
                 "play": [{"time": 0, "motion": "motions/drink.bvh"}]}]})"));
   const auto j = sidecar("drink");
   const glm::quat q = glm::angleAxis(glm::radians(-90.0f), glm::vec3(0, 1, 0));
@@ -117,7 +121,7 @@ TEST(MannequinAgent, ActorsPlayingOneFileShareOneClip) {
 
 TEST(MannequinAgent, AClipStartingLaterFadesInFromStanding) {
   Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 30, "frames": 90,
-    "actors": [{"id": "a", "play": [{"time": 1, "motion": "motions/catch.bvh"}]}]})"));
+    "actors": [{"id": "a", "attention": )" + std::string(kStill) + R"(, "play": [{"time": 1, "motion": "motions/catch.bvh"}]}]})"));
   const MotionClip clip = importMotion(std::string(GEPPETTO_SOURCE_DIR) + "/motions/catch.bvh", loadRigMappings());
   const Skeleton m = Skeleton::mannequin();
   const RigidTransform root{glm::quat(1, 0, 0, 0), glm::vec3(0, 0.97f, 0)};
@@ -150,25 +154,47 @@ TEST(MannequinAgent, ABadMotionNamesTheActorAndThePlayEntry) {
   }
 }
 
-// The attention manager's comms, made by hand (as the attention manager would declare them).
-struct FakeGaze {
-  Comm<double>& yaw;
-  Comm<double>& pitch;
-  Comm<double>& shoulder;
-  Comm<bool>& onTarget;
-  Comm<glm::vec3>& fixation;
-  explicit FakeGaze(Actor& a)
-      : yaw(a.bundle().child("gaze").addContinuous<double>("head_yaw", 0.0)),
-        pitch(a.bundle().child("gaze").addContinuous<double>("head_pitch", 0.0)),
-        shoulder(a.bundle().child("gaze").addContinuous<double>("shoulder_yaw", 0.0)),
-        onTarget(a.bundle().child("gaze").addContinuous<bool>("eyes_on_target", false)),
-        fixation(a.bundle().child("gaze").addContinuous<glm::vec3>("fixation", glm::vec3(0, 1.6f, 10))) {}
+// The attention manager's gaze comms driven by hand: an Attention-phase agent (after any attention
+// manager) writes the test's values every frame, declaring the comms if nobody has.
+struct FakeGaze final : Agent {
+  double yaw = 0, pitch = 0, shoulder = 0;
+  bool onTarget = false;
+  glm::vec3 fixation{0, 1.6f, 10};
+  Comm<double>*yawC, *pitchC, *shoulderC;
+  Comm<bool>* onTargetC;
+  Comm<glm::vec3>* fixationC;
+  template <class T>
+  static Comm<T>* comm(CommBundle& b, const char* name) {
+    if (b.find(name)) return &b.get<T>(name);
+    return &b.addContinuous<T>(name, T{});
+  }
+  explicit FakeGaze(Actor& a) : Agent("test.fake_gaze") {
+    CommBundle& g = a.bundle().child("gaze");
+    yawC = comm<double>(g, "head_yaw");
+    pitchC = comm<double>(g, "head_pitch");
+    shoulderC = comm<double>(g, "shoulder_yaw");
+    onTargetC = comm<bool>(g, "eyes_on_target");
+    fixationC = comm<glm::vec3>(g, "fixation");
+  }
+  Phase phase() const override { return Phase::Attention; }
+  void advanceFrame(const FrameContext&) override {
+    yawC->set(yaw);
+    pitchC->set(pitch);
+    shoulderC->set(shoulder);
+    onTargetC->set(onTarget);
+    fixationC->set(fixation);
+  }
 };
 
 TEST(MannequinAgent, HeadTorsoAndEyesFollowTheGazeComms) {
-  Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 25, "frames": 5,
-    "actors": [{"id": "anna", "yaw": 0}]})"));
-  FakeGaze g(*sim.findActor("anna"));
+  // Standing until 1 s, then drinking (the grasp is at clip time 1.3 s, scene frame 69).
+  Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 30, "frames": 80,
+    "actors": [{"id": "anna", "yaw": 0, "play": [{"time": 1, "motion": "motions/drink.bvh"}]}]})"));
+  FakeGaze& g = sim.timeline().add<FakeGaze>(*sim.findActor("anna"));
+  auto set = [&](auto& field, auto value) {
+    field = value;
+    sim.timeline().invalidateFrom(0);
+  };
   const Skeleton m = Skeleton::mannequin();
   auto headYawDeg = [&] {
     const glm::vec3 f = body<glm::quat>(sim, "anna", "head_orientation") * glm::vec3(0, 0, 1);
@@ -183,28 +209,41 @@ TEST(MannequinAgent, HeadTorsoAndEyesFollowTheGazeComms) {
   sim.timeline().goTo(2);
   EXPECT_NEAR(headYawDeg(), 0.0, 1e-3);
   // Head 60 deg to the left, shoulders 20: the chest turns 20, the head 60 in all.
-  g.yaw.setInitial(60.0);
-  g.shoulder.setInitial(20.0);
+  set(g.yaw, 60.0);
+  set(g.shoulder, 20.0);
   sim.timeline().goTo(2);
   EXPECT_NEAR(chestYawDeg(), 20.0, 0.5);
   EXPECT_NEAR(headYawDeg(), 60.0, 0.5);
+  // With the shoulders turned the drinking hand still reaches the can at the grasp (the arm is
+  // almost straight there, so the turned shoulder can leave it a little short); turning the torso
+  // without re-solving the arm would carry the hand away with the chest.
+  {
+    const auto j = sidecar("drink");
+    sim.timeline().goTo(69);
+    const glm::vec3 can = v3(j["contacts"][0]["position"]);
+    EXPECT_LT(glm::distance(body<glm::vec3>(sim, "anna", "left_hand"), can), 0.03f);
+    set(g.shoulder, 0.0);
+    sim.timeline().goTo(69);
+    EXPECT_LT(glm::distance(body<glm::vec3>(sim, "anna", "left_hand"), can), 0.005f);
+    set(g.shoulder, 20.0);
+  }
   // Beyond the neck's and head's reach the head stops at their limits (40 + 45 deg) over the torso.
-  g.yaw.setInitial(90.0);
-  g.shoulder.setInitial(0.0);
+  set(g.yaw, 90.0);
+  set(g.shoulder, 0.0);
   sim.timeline().goTo(2);
   EXPECT_NEAR(headYawDeg(), 85.0, 0.5);
   // Pitch up 20 deg: the head's forward axis points up.
-  g.yaw.setInitial(0.0);
-  g.pitch.setInitial(20.0);
+  set(g.yaw, 0.0);
+  set(g.pitch, 20.0);
   sim.timeline().goTo(2);
   {
     const glm::vec3 f = body<glm::quat>(sim, "anna", "head_orientation") * glm::vec3(0, 0, 1);
     EXPECT_NEAR(glm::degrees(std::asin(f.y)), 20.0, 0.5);
   }
   // Eyes on a point to the front right and a little low: gaze_dir points from the eyes at it.
-  g.pitch.setInitial(0.0);
-  g.onTarget.setInitial(true);
-  g.fixation.setInitial(glm::vec3(-1.0f, 1.2f, 3.0f));
+  set(g.pitch, 0.0);
+  set(g.onTarget, true);
+  set(g.fixation, glm::vec3(-1.0f, 1.2f, 3.0f));
   sim.timeline().goTo(2);
   {
     const glm::vec3 eyes = body<glm::vec3>(sim, "anna", "eyes");
@@ -213,7 +252,7 @@ TEST(MannequinAgent, HeadTorsoAndEyesFollowTheGazeComms) {
     EXPECT_FALSE(body<bool>(sim, "anna", "eyes_clamped"));
   }
   // A point behind the head: the eyes stop at their limit and say so.
-  g.fixation.setInitial(glm::vec3(-3.0f, 1.6f, -1.0f));
+  set(g.fixation, glm::vec3(-3.0f, 1.6f, -1.0f));
   sim.timeline().goTo(2);
   EXPECT_TRUE(body<bool>(sim, "anna", "eyes_clamped"));
   {
@@ -221,7 +260,7 @@ TEST(MannequinAgent, HeadTorsoAndEyesFollowTheGazeComms) {
     EXPECT_NEAR(glm::degrees(std::atan2(d.x, d.z)), -35.0, 1.0);
   }
   // Eyes off target: straight ahead in the head.
-  g.onTarget.setInitial(false);
+  set(g.onTarget, false);
   sim.timeline().goTo(2);
   EXPECT_GT(glm::dot(body<glm::vec3>(sim, "anna", "gaze_dir"), glm::vec3(0, 0, 1)), 0.9999f);
 }

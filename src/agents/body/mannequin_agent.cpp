@@ -79,7 +79,19 @@ bool applyGaze(const Skeleton& s, Pose& pose, const RigidTransform& root, const 
   const double shoulder = fin(g.shoulderYaw, 45.0);
   const double yaw = fin(g.headYaw, 90.0) - shoulder;  // what the neck and head turn beyond the torso
   const double pitch = -fin(g.headPitch, 60.0);        // the joints' pitch is positive down
-  twistTorso(s, pose, static_cast<float>(shoulder));
+  if (shoulder != 0) {
+    // The torso turns under the arms: the hands keep where the clip put them (a reach still reaches
+    // the can), the elbows bending in the plane through their old positions.
+    std::vector<RigidTransform> before, w;
+    forwardKinematics(s, pose, before);
+    twistTorso(s, pose, static_cast<float>(shoulder));
+    forwardKinematics(s, pose, w);
+    for (Limb limb : {Limb::LeftArm, Limb::RightArm}) {
+      const TwoBoneChain c = limbChain(s, limb);
+      const auto e = static_cast<size_t>(c.end), m = static_cast<size_t>(c.mid);
+      solveTwoBone(s, c, pose, w, before[e].translation, before[m].translation, before[e].rotation);
+    }
+  }
   // The neck takes 40 % and the head 60 %; what the head cannot take beyond its limit goes to the
   // neck, so together they reach the sum of their limits.
   auto split = [](double total, double headLim) {
