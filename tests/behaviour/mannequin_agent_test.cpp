@@ -6,6 +6,7 @@
 
 #include "agents/body/mannequin_agent.h"
 #include "agents/scene/simulation.h"
+#include "mannequin/bvh.h"
 #include "mannequin/retarget.h"
 
 namespace gp {
@@ -263,6 +264,53 @@ TEST(MannequinAgent, HeadTorsoAndEyesFollowTheGazeComms) {
   set(g.onTarget, false);
   sim.timeline().goTo(2);
   EXPECT_GT(glm::dot(body<glm::vec3>(sim, "anna", "gaze_dir"), glm::vec3(0, 0, 1)), 0.9999f);
+}
+
+TEST(MannequinAgent, TheProjectsOwnMotionsAreTakenAsTheyAreNotRetargeted) {
+  // importMotion of a file on the mannequin gives the file's own poses (pelvis in the root frame):
+  // retargeting would have removed the clip's mean head and hand rotation.
+  const std::string path = std::string(GEPPETTO_SOURCE_DIR) + "/motions/drink.bvh";
+  const BvhClip raw = loadBvh(path);
+  const MotionClip c = importMotion(path, loadRigMappings());
+  ASSERT_EQ(c.keyCount(), raw.frameCount());
+  const Skeleton m = Skeleton::mannequin();
+  double worst = 0, worstRot = 0;
+  for (int k = 0; k < c.keyCount(); k += 7) {
+    const auto a = forwardKinematics(m, c.keyPose(k), RigidTransform{glm::quat(1, 0, 0, 0), glm::vec3(0, 0.97f, 0)});
+    const auto b = forwardKinematics(raw.skeleton(), raw.clip.keyPose(k));
+    for (size_t j = 0; j < a.size(); ++j) {
+      worst = std::max(worst, static_cast<double>(glm::distance(a[j].translation, b[j].translation)));
+      worstRot = std::max(worstRot, 1.0 - std::fabs(static_cast<double>(glm::dot(a[j].rotation, b[j].rotation))));
+    }
+  }
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_LT(worstRot, 1e-6);
+  // BodyPose keeps a pose exactly.
+  const Pose p = c.keyPose(40);
+  const RigidTransform root{glm::angleAxis(0.3f, glm::vec3(0, 1, 0)), glm::vec3(1, 0.97f, 2)};
+  const Pose back = BodyPose::fromPose(p, root).toPose(m);
+  for (int j = 0; j < m.size(); ++j) {
+    EXPECT_EQ(back.rotation[static_cast<size_t>(j)], p.rotation[static_cast<size_t>(j)]);
+    EXPECT_LT(glm::distance(back.translation[static_cast<size_t>(j)], p.translation[static_cast<size_t>(j)]), 1e-6f);
+  }
+}
+
+TEST(MannequinAgent, HundredActorsPlayingOneClip) {
+  std::string actors;
+  for (int i = 0; i < 100; ++i)
+    actors += std::string(i ? "," : "") + R"({"id": "a)" + std::to_string(i) + R"(", "position": [)" + std::to_string(i % 10 * 2) + ", 0, " +
+              std::to_string(i / 10 * 2) + R"(], "attention": )" + kStill + R"(, "play": [{"time": 0, "motion": "motions/walk.bvh", "loop": true}]})";
+  Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 25, "frames": 50, "actors": [)" + actors + "]}"));
+  const auto* clip = agentOf(sim, "a0").player().plays()[1].clip.get();
+  for (int i = 1; i < 100; ++i) ASSERT_EQ(agentOf(sim, "a" + std::to_string(i)).player().plays()[1].clip.get(), clip);
+  sim.timeline().goTo(49);
+  // Each actor walks its own clip in place of its body object: the same pose, moved.
+  const BodyPose& p0 = body<BodyPose>(sim, "a0", "pose");
+  const BodyPose& p57 = body<BodyPose>(sim, "a57", "pose");
+  for (int j = 0; j < kRoleCount; ++j)
+    if (j != static_cast<int>(Role::LeftEye) && j != static_cast<int>(Role::RightEye))  // eyes: each actor's own gaze
+      EXPECT_EQ(p0.rotation[static_cast<size_t>(j)], p57.rotation[static_cast<size_t>(j)]) << j;
+  EXPECT_LT(glm::distance(p57.root.translation - p0.root.translation, glm::vec3(14, 0, 10)), 1e-5f);
 }
 
 TEST(MannequinAgent, ScrubbingGivesTheSameBodyAsAFreshRun) {

@@ -51,9 +51,11 @@ BodyLandmarks BodyLandmarks::forHeight(float height) {
 
 BodyReport measureBody(const Skeleton& s, const Pose& pose, const RigidTransform& root) {
   std::vector<RigidTransform> w;
+  return measureBody(s, pose, root, s.legLength() / 0.86f, w);
+}
+
+BodyReport measureBody(const Skeleton& s, const Pose& pose, const RigidTransform& root, float k, std::vector<RigidTransform>& w) {
   forwardKinematics(s, pose, w, root);
-  // The figure's scale from its leg (1 for the standard 1.75 m mannequin).
-  const float k = s.legLength() / 0.86f;
   const BodyLandmarks lm = BodyLandmarks::forHeight(1.75f * k);
   BodyReport r;
   const RigidTransform& le = w[at(s, Role::LeftEye)];
@@ -116,7 +118,7 @@ bool applyGaze(const Skeleton& s, Pose& pose, const RigidTransform& root, const 
 }
 
 MannequinAgent::MannequinAgent(Actor& actor, const SceneDescription& scene, const ActorDesc& desc)
-    : Agent("mannequin." + actor.id()), actor_(actor), hipHeight_(mannequinHipHeight(skeleton_)), rest_(Pose::rest(skeleton_)) {
+    : Agent("mannequin." + actor.id()), actor_(actor), hipHeight_(mannequinHipHeight(skeleton_)), scale_(skeleton_.legLength() / 0.86f), rest_(Pose::rest(skeleton_)) {
   // Standing underneath every clip, so a clip that starts later fades in from it.
   auto standing = std::make_shared<MotionClip>(skeleton_);
   standing->addKey(0.0f, rest_);
@@ -199,7 +201,7 @@ void MannequinAgent::advanceFrame(const FrameContext& ctx) {
     clamped = applyGaze(skeleton_, work_, root, g);
   }
   if (!work_.finite()) work_ = rest_;
-  publish(measureBody(skeleton_, work_, root), clamped, BodyPose::fromPose(work_, root), false);
+  publish(measureBody(skeleton_, work_, root, scale_, joints_), clamped, BodyPose::fromPose(work_, root), false);
 }
 
 void MannequinAgent::publish(const BodyReport& r, bool clamped, const BodyPose& bp, bool initial) {

@@ -51,6 +51,9 @@ struct BodyReport {
 };
 // Measures a mannequin pose placed by `root` (world).
 BodyReport measureBody(const Skeleton& mannequin, const Pose& pose, const RigidTransform& root);
+// The same with the figure's scale (leg length / 0.86 m) given and a scratch vector for the joints.
+BodyReport measureBody(const Skeleton& mannequin, const Pose& pose, const RigidTransform& root, float scale,
+                       std::vector<RigidTransform>& scratch);
 
 // The gaze the attention manager asks for (CONTRACT.md), in degrees.
 struct GazeGoal {
@@ -86,6 +89,7 @@ class MannequinAgent final : public Agent {
   Actor& actor_;
   Skeleton skeleton_ = Skeleton::mannequin();
   float hipHeight_;
+  float scale_;  // leg length / 0.86 m: 1 for the standard figure
   MotionPlayer player_;
   Pose rest_;
   Comm<glm::vec3>*eyes_, *head_, *leftHand_, *rightHand_, *leftFoot_, *rightFoot_, *pelvis_, *gazeDir_;
@@ -96,7 +100,8 @@ class MannequinAgent final : public Agent {
   const Comm<double>*headYaw_ = nullptr, *headPitch_ = nullptr, *shoulderYaw_ = nullptr;
   const Comm<bool>* eyesOnTarget_ = nullptr;
   const Comm<glm::vec3>* fixation_ = nullptr;
-  Pose work_;  // scratch, not state
+  Pose work_;                          // scratch, not state
+  std::vector<RigidTransform> joints_;  // scratch, not state
 };
 
 // Adds the mannequin agent of `actor` to the timeline (the call Simulation makes for each actor).
