@@ -188,6 +188,7 @@ void addGazeAndBody(nlohmann::json& j, const Actor& a, const World& w) {
   for (const char* n : {"head", "left_hand", "right_hand"})
     if (auto* q = commValue<glm::quat>(body, std::string(n) + "_orientation")) ori[n] = quat(*q);
   if (!eff.empty()) j["effectors"] = eff;
+  if (auto* pelvis = commValue<glm::vec3>(body, "pelvis")) j["root"] = vec(*pelvis);  // the posed pelvis
   if (!ori.empty()) j["effector_orientations"] = ori;
   if (auto* planted = commValue<std::string>(body, "planted"); planted && !planted->empty()) j["planted"] = *planted;
 }
