@@ -1,0 +1,123 @@
+#include "agents/walking/kochanek_bartels.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "comms/error.h"
+
+namespace gp {
+
+KochanekBartelsSpline::KochanekBartelsSpline(std::vector<glm::vec2> points, KochanekBartelsParams p) {
+  setParams(p);
+  setPoints(std::move(points));
+}
+
+void KochanekBartelsSpline::setParams(KochanekBartelsParams p) {
+  auto c = [](float v) { return std::isfinite(v) ? std::clamp(v, -1.0f, 1.0f) : 0.0f; };
+  params_ = {c(p.tension), c(p.continuity), c(p.bias)};
+  tangents();
+}
+
+void KochanekBartelsSpline::setPoints(std::vector<glm::vec2> points) {
+  std::vector<glm::vec2> q;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!std::isfinite(points[i].x) || !std::isfinite(points[i].y))
+      throw Error("spline: control point " + std::to_string(i) + " is not finite");
+    if (!q.empty() && glm::length(points[i] - q.back()) < 1e-4f) continue;
+    q.push_back(points[i]);
+  }
+  pts_ = std::move(q);
+  tangents();
+}
+
+void KochanekBartelsSpline::tangents() {
+  const size_t n = pts_.size();
+  out_.assign(n, glm::vec2(0.0f));
+  in_.assign(n, glm::vec2(0.0f));
+  if (n < 2) return;
+  const float t = params_.tension, c = params_.continuity, b = params_.bias;
+  for (size_t i = 0; i < n; ++i) {
+    // Ends: a reflected neighbour, so the end tangent follows the first/last chord.
+    const glm::vec2 prev = i > 0 ? pts_[i - 1] : 2.0f * pts_[0] - pts_[1];
+    const glm::vec2 next = i + 1 < n ? pts_[i + 1] : 2.0f * pts_[n - 1] - pts_[n - 2];
+    const glm::vec2 a = pts_[i] - prev, d = next - pts_[i];
+    out_[i] = 0.5f * (1 - t) * ((1 + b) * (1 - c) * a + (1 - b) * (1 + c) * d);
+    in_[i] = 0.5f * (1 - t) * ((1 + b) * (1 + c) * a + (1 - b) * (1 - c) * d);
+  }
+}
+
+namespace {
+void segment(float t, size_t n, size_t& i, float& u) {
+  const float m = static_cast<float>(n - 1);
+  t = std::isfinite(t) ? std::clamp(t, 0.0f, m) : 0.0f;
+  i = std::min(static_cast<size_t>(t), n - 2);
+  u = t - static_cast<float>(i);
+}
+}  // namespace
+
+glm::vec2 KochanekBartelsSpline::point(float t) const {
+  if (pts_.empty()) return glm::vec2(0.0f);
+  if (pts_.size() == 1) return pts_[0];
+  size_t i;
+  float u;
+  segment(t, pts_.size(), i, u);
+  const float u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * pts_[i] + (u3 - 2 * u2 + u) * out_[i] + (-2 * u3 + 3 * u2) * pts_[i + 1] +
+         (u3 - u2) * in_[i + 1];
+}
+
+glm::vec2 KochanekBartelsSpline::derivative(float t) const {
+  if (pts_.size() < 2) return glm::vec2(0.0f);
+  size_t i;
+  float u;
+  segment(t, pts_.size(), i, u);
+  const float u2 = u * u;
+  return (6 * u2 - 6 * u) * pts_[i] + (3 * u2 - 4 * u + 1) * out_[i] + (-6 * u2 + 6 * u) * pts_[i + 1] +
+         (3 * u2 - 2 * u) * in_[i + 1];
+}
+
+float KochanekBartelsSpline::arcLength(float t0, float t1) const {
+  if (pts_.size() < 2) return 0.0f;
+  if (t1 < t0) return -arcLength(t1, t0);
+  const float m = maxParameter();
+  t0 = std::clamp(t0, 0.0f, m);
+  t1 = std::clamp(t1, 0.0f, m);
+  // 5-point Gauss-Legendre on each quarter of each unit segment.
+  static const float x[5] = {0.0f, -0.5384693101f, 0.5384693101f, -0.9061798459f, 0.9061798459f};
+  static const float w[5] = {0.5688888889f, 0.4786286705f, 0.4786286705f, 0.2369268851f, 0.2369268851f};
+  float sum = 0.0f;
+  float a = t0;
+  while (a < t1 - 1e-7f) {
+    const float b = std::min(t1, std::floor(a * 4.0f + 1e-5f) / 4.0f + 0.25f);
+    const float h = 0.5f * (b - a), mid = 0.5f * (a + b);
+    for (int k = 0; k < 5; ++k) sum += w[k] * h * speed(mid + h * x[k]);
+    a = b;
+  }
+  return sum;
+}
+
+float KochanekBartelsSpline::nearestParameter(glm::vec2 p, float t0, float t1) const {
+  const float m = maxParameter();
+  t0 = std::clamp(std::isfinite(t0) ? t0 : 0.0f, 0.0f, m);
+  t1 = std::clamp(std::isfinite(t1) ? t1 : m, 0.0f, m);
+  if (t1 <= t0) return t0;
+  const int n = std::max(8, static_cast<int>((t1 - t0) * 32.0f));
+  float best = t0, bd = 1e30f;
+  for (int i = 0; i <= n; ++i) {
+    const float t = t0 + (t1 - t0) * static_cast<float>(i) / static_cast<float>(n);
+    const float d = glm::length(point(t) - p);
+    if (d < bd) bd = d, best = t;
+  }
+  float h = (t1 - t0) / static_cast<float>(n);
+  for (int it = 0; it < 20; ++it) {  // golden-free bisection refinement
+    h *= 0.5f;
+    for (float c : {best - h, best + h}) {
+      c = std::clamp(c, t0, t1);
+      const float d = glm::length(point(c) - p);
+      if (d < bd) bd = d, best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace gp
