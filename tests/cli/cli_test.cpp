@@ -1,0 +1,146 @@
+// The command line's contract (issue 10): exit status 2 and one line on stderr for bad usage;
+// exit status 1 and one line naming the file and the place in it (JSON path, or line and column)
+// for a bad input file; --verbose adds detail under that line. Runs the real geppetto binary.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef GEPPETTO_BINARY
+#error "GEPPETTO_BINARY (the path of the geppetto executable) must be defined by CMake"
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+  std::vector<std::string> errLines() const {
+    std::vector<std::string> lines;
+    std::istringstream in(err);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    return lines;
+  }
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string p = (fs::temp_directory_path() / "gp_cli_XXXXXX").string();
+    dir_ = ::mkdtemp(p.data());
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  std::string write(const std::string& name, const std::string& text) {
+    const std::string p = (dir_ / name).string();
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  static std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+  }
+  // Runs geppetto with `args` (already quoted for the shell), no display, capturing both streams.
+  Result run(const std::string& args) {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY '" + std::string(GEPPETTO_BINARY) + "' " + args + " >'" +
+                            out.string() + "' 2>'" + err.string() + "' </dev/null";
+    const int raw = std::system(cmd.c_str());
+    Result r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + (WIFSIGNALED(raw) ? WTERMSIG(raw) : 0);
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  fs::path dir_;
+};
+
+const char* kGoodScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 10,
+  "objects": [{"id": "bin", "shape": {"box": [0.5, 0.9, 0.5]}, "position": [2, 0, 6]}]})";
+
+TEST_F(Cli, AGoodSceneValidatesWithStatusZero) {
+  const Result r = run("validate '" + write("good.json", kGoodScene) + "'");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("ok: 1 objects"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, BadUsageExitsTwoWithOneLine) {
+  for (const std::string args : {"--no-such-option", "no-such-subcommand", "simulate", "validate a.json b.json",
+                                 "simulate scene.json --frames"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    ASSERT_EQ(r.errLines().size(), 1u) << args << ":\n" << r.err;
+    EXPECT_EQ(r.err.rfind("geppetto: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("--help"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(Cli, BadUsageWithVerboseAddsTheSubcommandsHelp) {
+  const Result r = run("simulate --verbose");
+  EXPECT_EQ(r.status, 2) << r.err;
+  const auto lines = r.errLines();
+  ASSERT_GT(lines.size(), 3u) << r.err;
+  EXPECT_EQ(lines[0].rfind("geppetto: ", 0), 0u);
+  EXPECT_NE(r.err.find("--dump"), std::string::npos) << "the simulate subcommand's options:\n" << r.err;
+}
+
+TEST_F(Cli, ABadValueNamesTheFileAndTheJsonPath) {
+  const std::string scene = write("bad value.json", R"({"format": "geppetto-scene/1", "frames": 10,
+    "objects": [{"id": "ok", "shape": {"sphere": 1}},
+                {"id": "bin", "shape": {"box": [0.5, -0.9, 0.5]}}]})");
+  for (const std::string sub : {"validate", "simulate"}) {
+    const Result r = run(sub + " '" + scene + "'");
+    EXPECT_EQ(r.status, 1) << sub << "\n" << r.err;
+    ASSERT_EQ(r.errLines().size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(scene), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("objects[1].shape.box"), std::string::npos) << r.err;
+  }
+  // --verbose: the same first line, then the value found there and the command.
+  const Result v = run("validate '" + scene + "' --verbose");
+  EXPECT_EQ(v.status, 1);
+  const auto lines = v.errLines();
+  ASSERT_GE(lines.size(), 3u) << v.err;
+  EXPECT_NE(lines[0].find("objects[1].shape.box"), std::string::npos);
+  EXPECT_NE(v.err.find("objects[1].shape.box is: [0.5,-0.9,0.5]"), std::string::npos) << v.err;
+  EXPECT_NE(v.err.find("command: geppetto validate"), std::string::npos) << v.err;
+}
+
+TEST_F(Cli, AJsonSyntaxErrorNamesTheLineAndColumn) {
+  const std::string scene = write("syntax.json", "{\"format\": \"geppetto-scene/1\",\n  \"frames\": 10,,\n}\n");
+  const Result r = run("validate '" + scene + "'");
+  EXPECT_EQ(r.status, 1) << r.err;
+  ASSERT_EQ(r.errLines().size(), 1u) << r.err;
+  EXPECT_NE(r.err.find(scene + ": line 2"), std::string::npos) << r.err;
+  const Result v = run("validate '" + scene + "' --verbose");
+  EXPECT_NE(v.err.find("line 2:   \"frames\": 10,,"), std::string::npos) << "the line quoted:\n" << v.err;
+  EXPECT_NE(v.err.find("^"), std::string::npos) << v.err;
+}
+
+TEST_F(Cli, AMissingFileIsBadInputNamingIt) {
+  const std::string missing = (dir_ / "nowhere.json").string();
+  const Result r = run("simulate '" + missing + "' --dump -");
+  EXPECT_EQ(r.status, 1) << r.err;
+  ASSERT_EQ(r.errLines().size(), 1u) << r.err;
+  EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << "nothing is dumped for a scene that did not load";
+}
+
+TEST_F(Cli, ABadFramesRangeIsBadInputNotACrash) {
+  const std::string scene = write("good.json", kGoodScene);
+  const Result r = run("simulate '" + scene + "' --frames 5:50 --dump -");
+  EXPECT_EQ(r.status, 1) << r.err;
+  ASSERT_EQ(r.errLines().size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;
+}
+
+}  // namespace
