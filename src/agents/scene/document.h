@@ -1,0 +1,131 @@
+#pragma once
+// Document: what the authoring application edits — a SceneDescription and the Simulation built
+// from it — with every edit a command on an undo stack (thesis 4.4, 5.5: the animator's edits are
+// keyframes). The GUI holds no behaviour: each menu item, slider and drag is one call here, so
+// all of it is tested headless.
+//
+// Two kinds of edit:
+//   comm edits   a key of a keyed comm at a frame (object position, a feature, an actor's
+//                attention/walking parameter) or a const comm's value (an object's flag). The
+//                timeline stales the frames from the first one whose value changed; earlier frames
+//                stay cached. Undo puts back exactly the key that was there (value and
+//                interpolation) or removes the key if there was none.
+//   scene edits  data the agents are built from (an actor's destinations, its attention
+//                requests). The Simulation is rebuilt from the description and every comm edit is
+//                replayed on it, so the whole animation is recomputed.
+//
+// Saving: the description is written with saveScene (atomically) and the comm edits, which the
+// scene format cannot hold (keys of parameters and features at any frame), go to a sidecar next
+// to it, SCENE.edits.json ({"format": "geppetto-edits/1", "edits": [{path, frame, value,
+// interp}]}, written atomically too). open() reads the sidecar back if it exists.
+#include <glm/glm.hpp>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "agents/scene/simulation.h"
+#include "comms/keyframes.h"
+
+namespace gp {
+
+class Document {
+ public:
+  // A document on a description (path: where save() writes; empty: save needs a path).
+  explicit Document(SceneDescription scene, std::string path = {});
+  ~Document();
+  // Loads a scene file and its sidecar of edits (if any). Throws gp::Error.
+  static std::unique_ptr<Document> open(const std::string& path);
+  static std::string sidecarPath(const std::string& scenePath);
+
+  Simulation& sim() { return *sim_; }
+  const SceneDescription& scene() const { return scene_; }
+  const std::string& path() const { return path_; }
+  // Bumped whenever the Simulation object is replaced (scene edits, undo of one): anything that
+  // holds pointers into the old one must drop them.
+  uint64_t generation() const { return generation_; }
+
+  // ---- Edits. Each is one undoable command; each throws gp::Error (changing nothing) on a bad
+  // path, id or frame. `frame` must be in [0, length).
+  // Moves an object (or an actor's body) to `position` (m, world) at `frame`: a position key, and
+  // the object stays where it was until then (frames before `frame` do not change): a resting
+  // object's previous key becomes a step key; an object keyed in motion gets a step key at
+  // frame-1 holding its position there (its path before stays the same to float rounding, but
+  // the timeline recomputes from the first frame whose value changed in the last bit).
+  // mergeWithLast: a drag in progress updates its own last command instead of adding one.
+  void moveObject(const std::string& objectId, int frame, glm::vec3 position, bool mergeWithLast = false);
+  // A slider: sets the numeric or boolean comm at `path` (a key at `frame` for a keyed comm, the
+  // value for a const one), clamped to the comm's CommInfo range (integers rounded, booleans
+  // value != 0). Returns the value written.
+  double setComm(const std::string& path, int frame, double value, bool mergeWithLast = false);
+  // An object's feature (objects.<id>.features.<name>), which must exist, in [0, 1].
+  double setFeature(const std::string& objectId, const std::string& feature, int frame, double value,
+                    bool mergeWithLast = false);
+  // Destinations of an actor's walking path (m, world), inserted at `index` (-1: appended).
+  void addDestination(const std::string& actorId, glm::vec3 point, int index = -1);
+  void removeDestination(const std::string& actorId, size_t index);
+  // An attention request for the actor's attention manager (stored in ActorDesc.requests).
+  void addRequest(const std::string& actorId, const RequestDesc& request);
+
+  bool canUndo() const { return done_ > 0; }
+  bool canRedo() const { return done_ < history_.size(); }
+  std::string undoLabel() const;  // what undo would undo ("" if nothing)
+  std::string redoLabel() const;
+  void undo();
+  void redo();
+  size_t historySize() const { return history_.size(); }
+
+  // Writes the description (saveScene, atomic) and the sidecar of comm edits (atomic).
+  // An empty path: the document's path. Throws gp::Error.
+  void save(const std::string& path = {});
+
+  // ---- Computing in slices (the UI thread calls this once per UI frame).
+  // Computes stale frames towards `frame` (then on to the end of the scene) for at most about
+  // `budgetSeconds` of wall time (at least one frame when any is stale). Leaves the timeline
+  // showing `frame` if it is ready. Returns the frames computed.
+  int computeSlice(int frame, double budgetSeconds);
+  int framesReady() const;  // frames [0, n) computed and current
+
+ private:
+  struct KeyVal {
+    nlohmann::json value;
+    std::optional<Interp> interp;  // nullopt: the comm's default (only for new keys)
+  };
+  struct KeyChange {
+    std::string path;
+    int frame = 0;
+    std::optional<KeyVal> before, after;  // nullopt: no key there (keyed comms only)
+  };
+  struct CommEdit {
+    std::string label;
+    std::vector<KeyChange> changes;  // applied in order, undone in reverse
+  };
+  struct SceneEdit {
+    std::string label;
+    std::vector<ActorDesc> before, after;
+  };
+  using Command = std::variant<CommEdit, SceneEdit>;
+
+  CommBase& commAt(const std::string& path) const;
+  std::optional<KeyVal> read(CommBase& c, int frame) const;
+  void write(CommBase& c, int frame, const std::optional<KeyVal>& v);
+  void push(Command c, bool merge);
+  void commEdit(std::string label, const std::string& path, int frame, nlohmann::json value, bool merge);
+  KeyChange change(const std::string& path, int frame, std::optional<KeyVal> after);
+  void sceneEdit(std::string label, std::vector<ActorDesc> after);
+  size_t actorIndex(const std::string& id) const;
+  void rebuild();
+  void checkFrame(int frame) const;
+
+  SceneDescription scene_;
+  std::string path_;
+  std::unique_ptr<Simulation> sim_;
+  std::vector<KeyChange> baseline_;  // edits read from the sidecar (not undoable)
+  std::vector<Command> history_;
+  size_t done_ = 0;  // commands [0, done_) are applied
+  uint64_t generation_ = 0;
+};
+
+}  // namespace gp
