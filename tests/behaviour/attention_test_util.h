@@ -63,13 +63,28 @@ inline double gazePitch(const Actor& a) {
   return glm::degrees(std::atan2(static_cast<double>(d.y), std::hypot(static_cast<double>(d.x), static_cast<double>(d.z))));
 }
 
+// Yaw (deg, from the body's forward towards its left) of the line from the eyes to the fixation.
+inline double gazeYaw(const Actor& a) {
+  const glm::vec3 d = gazeValue<glm::vec3>(a, "fixation") - eyePosition(a);
+  double y = glm::degrees(std::atan2(static_cast<double>(d.x), static_cast<double>(d.z))) - a.yawDeg();
+  while (y > 180) y -= 360;
+  while (y <= -180) y += 360;
+  return y;
+}
+
 // Calls fn at every frame where a new look starts (look_count went up), frames [from, to).
 inline void forEachLookStart(Simulation& sim, const Actor& a, int from, int to, const std::function<void(int)>& fn) {
   int last = -1;
+  if (from > 0) {
+    sim.timeline().goTo(from - 1);
+    last = gazeValue<int>(a, "look_count");
+  } else {
+    last = 0;  // no look before frame 0
+  }
   for (int f = from; f < to; ++f) {
     sim.timeline().goTo(f);
     const int c = gazeValue<int>(a, "look_count");
-    if (c != last && last >= 0) fn(f);
+    if (c != last) fn(f);
     last = c;
   }
 }
