@@ -157,7 +157,7 @@ TEST(Bumps, OneEventPerContactEpisode) {
   for (int f = 0; f < 100; ++f) {
     sim.timeline().goTo(f);
     for (const Event& e : sim.events().events()) {
-      ASSERT_EQ(e.type, EventType::Bump);
+      if (e.type != EventType::Bump) continue;  // attention reports its shifts too
       EXPECT_EQ(sim.world().object(e.object).id(), "box");  // not the ghost: it is not an avoid object
       ++bumps;
     }
