@@ -122,3 +122,24 @@ TEST(SteersuiteRandom, RandomGoalsResolveToFreePointsInTheDefaultGrid) {
       for (const Obstacle& o : x.obstacles) ASSERT_FALSE(obstacleOverlaps(o, {g.targetLocation.x, g.targetLocation.z}, 1.0f));
     }
 }
+
+TEST(SteersuiteRandom, RegionsExpandInsideTheirBoundsEvenWithADegenerateWorld) {
+  // worldBounds of zero extent: SteerSuite's grid is meaningless there; ours holds nothing, so
+  // placement still terminates and every agent lands inside its region.
+  const std::string xml =
+      "<SteerBenchTestCase><header><version>1.0</version><worldBounds><xmin>0</xmin><xmax>0</xmax><ymin>0</ymin><ymax>0</ymax>"
+      "<zmin>0</zmin><zmax>0</zmax></worldBounds></header>"
+      "<agentRegion><numAgents>50</numAgents><regionBounds><xmin>-5</xmin><xmax>5</xmax><ymin>0</ymin><ymax>0</ymax><zmin>2</zmin><zmax>8</zmax></regionBounds>"
+      "<initialConditions><radius>0.5</radius><speed>0</speed><direction><random>true</random></direction></initialConditions>"
+      "<goalSequence><seekStaticTarget><targetLocation><x>0</x><y>0</y><z>0</z></targetLocation><desiredSpeed>1.3</desiredSpeed></seekStaticTarget></goalSequence>"
+      "</agentRegion></SteerBenchTestCase>";
+  const ExpandedCase x = expandTestCase(parseTestCase(xml, "degenerate.xml"));
+  ASSERT_EQ(x.agents.size(), 50u);
+  for (const Agent& a : x.agents) {
+    EXPECT_GE(a.position.x, -4.5f);
+    EXPECT_LE(a.position.x, 4.5f);
+    EXPECT_GE(a.position.z, 2.5f);
+    EXPECT_LE(a.position.z, 7.5f);
+    EXPECT_NEAR(glm::length(glm::vec2(a.direction.x, a.direction.z)), 1.0f, 1e-5);
+  }
+}

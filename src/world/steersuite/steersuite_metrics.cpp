@@ -1,5 +1,6 @@
 #include "world/steersuite/steersuite_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -16,6 +17,7 @@ namespace {
 // comes within this much of the disc counts as near enough to close an episode.
 constexpr float kNearbyMargin = 1.0f;  // m
 constexpr float kCell = 2.0f;          // m, cell of our neighbour search
+constexpr float kMaxCoordinate = 1e6f; // m, as the scene files' limit; keeps cell indices in range
 
 int64_t cellKey(int cx, int cz) { return (static_cast<int64_t>(cx) << 32) ^ static_cast<uint32_t>(cz); }
 int cellOf(float v) { return static_cast<int>(std::floor(v / kCell)); }
@@ -50,8 +52,9 @@ Metrics computeMetrics(const Trajectories& t, const std::vector<Obstacle>& obsta
       throw Error("SteerSuite metrics: frame " + std::to_string(k) + " has " + std::to_string(t.frames[k].size()) +
                   " positions and " + std::to_string(t.enabled[k].size()) + " flags for " + std::to_string(n) + " agents");
     for (size_t i = 0; i < n; ++i)
-      if (!std::isfinite(t.frames[k][i].x) || !std::isfinite(t.frames[k][i].y))
-        throw Error("SteerSuite metrics: frame " + std::to_string(k) + ", agent " + std::to_string(i) + ": position is not finite");
+      if (!(std::abs(t.frames[k][i].x) <= kMaxCoordinate) || !(std::abs(t.frames[k][i].y) <= kMaxCoordinate))
+        throw Error("SteerSuite metrics: frame " + std::to_string(k) + ", agent " + std::to_string(i) +
+                    ": position is not finite or beyond 1e6 m");
   }
 
   Metrics m;
@@ -62,6 +65,9 @@ Metrics computeMetrics(const Trajectories& t, const std::vector<Obstacle>& obsta
   Cells obstacleCells;
   for (size_t j = 0; j < obstacles.size(); ++j) {
     const Bounds& b = obstacles[j].bounds;
+    for (float v : {b.xmin, b.xmax, b.zmin, b.zmax})
+      if (!(std::abs(v) <= kMaxCoordinate))
+        throw Error("SteerSuite metrics: obstacle " + std::to_string(j) + " is not finite or beyond 1e6 m");
     obstacleCells.add(static_cast<int>(j), b.xmin, b.xmax, b.zmin, b.zmax);
   }
   // Open episodes: agent i with other agent j (key i*n+j) or with obstacle j (separate set).

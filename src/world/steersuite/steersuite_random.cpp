@@ -165,12 +165,15 @@ class PlacementGrid {
     xo_ = xmin, zo_ = zmin;
     xs_ = xmax - xmin, zs_ = zmax - zmin;
     xi_ = 1.0f / xs_, zi_ = 1.0f / zs_;
+    // A world with no extent (or SteerSuite's swap leaving it inverted) holds nothing: placements
+    // are then tested against nothing instead of reading cells through undefined index arithmetic.
+    valid_ = xs_ > 0 && zs_ > 0 && std::isfinite(xi_) && std::isfinite(zi_);
     items_.assign(size_t(nx_) * nz_ * cap_, -1);
   }
 
   void add(int item, float xmin, float xmax, float zmin, float zmax) {
     unsigned a = 0, b = 0, c = 0, d = 0;
-    if (!clamp(xmin, xmax, zmin, zmax, a, b, c, d)) return;
+    if (!valid_ || !clamp(xmin, xmax, zmin, zmax, a, b, c, d)) return;
     for (unsigned i = a; i <= b; ++i)
       for (unsigned j = c; j <= d; ++j) {
         int* cell = &items_[(size_t(i) * nz_ + j) * cap_];
@@ -184,6 +187,7 @@ class PlacementGrid {
 
   void query(float xmin, float xmax, float zmin, float zmax, std::set<int>& out) const {
     unsigned a = 0, b = 0, c = 0, d = 0;
+    if (!valid_ || !std::isfinite(xmin) || !std::isfinite(xmax) || !std::isfinite(zmin) || !std::isfinite(zmax)) return;
     clamp(xmin, xmax, zmin, zmax, a, b, c, d);  // result ignored, as in SteerSuite
     for (unsigned i = a; i <= b; ++i)
       for (unsigned j = c; j <= d; ++j) {
@@ -202,10 +206,12 @@ class PlacementGrid {
     return f;
   }
   unsigned lowIndex(float v, float o, float inv, unsigned n) const {
-    return static_cast<unsigned>(std::floor(roundClose(((v - o) * inv) * static_cast<float>(n))));
+    const float f = std::clamp(((v - o) * inv) * static_cast<float>(n), 0.0f, static_cast<float>(n));
+    return static_cast<unsigned>(std::floor(roundClose(f)));
   }
   unsigned highIndex(float v, float o, float inv, unsigned n) const {
-    const float c = std::ceil(roundClose(((v - o) * inv) * static_cast<float>(n)));
+    const float f = std::clamp(((v - o) * inv) * static_cast<float>(n), 0.0f, static_cast<float>(n));
+    const float c = std::ceil(roundClose(f));
     return c >= 1 ? std::min(static_cast<unsigned>(c) - 1, n - 1) : 0;  // SteerSuite would wrap below 0
   }
   bool clamp(float xmin, float xmax, float zmin, float zmax, unsigned& a, unsigned& b, unsigned& c, unsigned& d) const {
@@ -225,6 +231,7 @@ class PlacementGrid {
   }
 
   unsigned nx_, nz_, cap_;
+  bool valid_ = false;
   float xo_ = 0, zo_ = 0, xs_ = 1, zs_ = 1, xi_ = 1, zi_ = 1;
   std::vector<int> items_;
 };
