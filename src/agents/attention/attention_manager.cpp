@@ -210,7 +210,13 @@ AttentionManager::Params AttentionManager::params() const {
 }
 
 void AttentionManager::notify(const AttentionRequest& r, RequestStatus::Kind k, EventReason why, int32_t object) {
-  notices_.push_back(RequestStatus{r.requester, r.id, k, why, object});
+  RequestStatus s;
+  s.requester = r.requester;
+  s.id = r.id;
+  s.object = object;
+  s.status = k;
+  s.reason = why;
+  notices_.push_back(s);
 }
 
 void AttentionManager::event(EventType t, EventReason why, int32_t object, double value) {
@@ -230,9 +236,15 @@ void AttentionManager::addAware(int32_t object) {
 
 bool AttentionManager::occluded(int32_t object, glm::vec3 eye) const {
   const PhysicalObject& t = world_.object(static_cast<uint32_t>(object));
+  // Only occluders near the line of sight can hide the target: ask the spatial grid for those
+  // within reach of the segment's midpoint, so the cost does not grow with the world.
+  const glm::vec3 c = t.centre();
+  const glm::vec3 mid = 0.5f * (eye + c);
+  const float reach = 0.5f * glm::length(glm::vec2(c.x - eye.x, c.z - eye.z)) + t.footprintRadius();
   std::vector<vision::OrientedBox> occ;
-  for (const PhysicalObject* o : world_.occluding())
-    if (o != &t && o != &actor_.body()) occ.push_back(boxOf(*o));
+  world_.within(mid, reach, [&](const PhysicalObject& o) {
+    if (&o != &t && &o != &actor_.body() && *o.occluding.ptr()) occ.push_back(boxOf(o));
+  });
   if (occ.empty()) return false;
   try {
     return vision::testOcclusion(eye, vision::occlusionTargetFromBox(boxOf(t), eye), occ).occluded;

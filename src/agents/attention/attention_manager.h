@@ -23,7 +23,7 @@
 
 namespace gp {
 
-enum class LookSource : int { None = 0, Immediate, Monitor, Search, UndirectedForward, UndirectedObject, UndirectedRandom };
+enum class LookSource : int32_t { None = 0, Immediate, Monitor, Search, UndirectedForward, UndirectedObject, UndirectedRandom };
 const char* lookSourceName(LookSource s);
 
 // The point between the eyes (world, m): actors.<id>.body.eyes when the mannequin agent publishes
@@ -68,27 +68,28 @@ class AttentionManager final : public Agent {
   RequestChannel& channel() { return channel_; }
 
   // The look in progress (private state, snapshot with the frame).
+  // Laid out without implicit padding, so snapshots are bit-exact.
   struct Look {
-    uint8_t active = 0;
-    LookSource source = LookSource::None;
-    AttentionRequest::Target target = AttentionRequest::NoTarget;
-    int32_t object = -1;
-    glm::vec3 point{0.0f};        // location (world) or local direction (body frame)
-    uint8_t glance = 0, moveEyes = 1, immediate = 0, keepAngle = 0, scan = 0;
-    float fixY = 0;               // fixation height kept for the preferred gaze angle (object)
     double start = 0, end = 0;    // s
-    uint64_t requester = 0;
-    uint32_t requestId = 0;
-    // Tracking (4.4.4 and 3.4.4).
-    double nextTest = 0;          // s, next visibility re-test
-    int32_t failedTests = 0;
-    glm::vec3 lastVelocity{0.0f};
-    uint8_t falseObject = 0;
-    glm::vec3 falsePosition{0.0f}, falseVelocity{0.0f};
+    double nextTest = 0;          // s, next visibility re-test (4.4.4, 3.4.4)
     double scanYaw = 0;           // deg, body frame, the sweeping direction of a scan
     double scanTargetYaw = 0;
     double nextSearchCheck = 0;   // s
+    uint64_t requester = 0;
+    glm::vec3 point{0.0f};        // location (world) or local direction (body frame)
+    glm::vec3 lastVelocity{0.0f};
+    glm::vec3 falsePosition{0.0f}, falseVelocity{0.0f};
+    float fixY = 0;               // object: fixation height kept for the preferred angle; local: the kept pitch
+    int32_t object = -1;
+    int32_t failedTests = 0;
+    uint32_t requestId = 0;
+    LookSource source = LookSource::None;
+    uint8_t active = 0;
+    AttentionRequest::Target target = AttentionRequest::NoTarget;
+    uint8_t glance = 0, moveEyes = 1, immediate = 0, keepAngle = 0, scan = 0, falseObject = 0;
+    std::array<uint8_t, 4> pad_{};
   };
+  static_assert(sizeof(Look) == 136, "no implicit padding");
 
  private:
   struct Params {
@@ -99,12 +100,13 @@ class AttentionManager final : public Agent {
     GazeLimits limits;
   };
   struct SearchState {
-    uint8_t active = 0;
-    uint8_t phase = 0;          // 0 periphery, 1 scan left, 2 scan right, 3 destination
     uint64_t requester = 0;
     uint32_t requestId = 0;
-    std::array<char, 32> feature{};
     int32_t destinations = 0;
+    std::array<char, 32> feature{};
+    uint8_t active = 0;
+    uint8_t phase = 0;          // 0 periphery, 1 scan left, 2 scan right, 3 destination
+    std::array<uint8_t, 6> pad_{};
   };
   enum class Outcome { Accepted, Rejected };
 

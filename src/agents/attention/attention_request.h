@@ -33,19 +33,21 @@ struct AttentionRequest {
   };
   enum Target : uint8_t { NoTarget, Object, Location, Local };
 
-  Kind kind = None;
-  Target target = NoTarget;
-  int32_t object = -1;            // object index in the World (Target::Object)
-  glm::vec3 point{0.0f};          // m, world (Location); direction relative to the body (Local)
-  int8_t glance = -1;             // -1 don't care, 0 gaze, 1 glance
-  int8_t moveEyes = -1;           // -1 don't care, 0 attention shift only, 1 move the eyes
-  bool hasMinDistance = false;
+  // Laid out without implicit padding (every byte is a field), so snapshots of it are bit-exact.
   double minDistance = 0;         // m, signed along the actor's forward (negative: behind allowed)
   double interval = 1;            // s, > 0, between monitor looks
   double nextLookTime = -1;       // s, first monitor look; negative: as soon as possible
-  int32_t maxLooks = 0;           // monitor looks before removal; 0: unlimited
   uint64_t requester = 0;         // the requesting agent's key (Agent::key()); 0: anonymous
+  glm::vec3 point{0.0f};          // m, world (Location); direction relative to the body (Local)
+  int32_t object = -1;            // object index in the World (Target::Object)
+  int32_t maxLooks = 0;           // monitor looks before removal; 0: unlimited
   uint32_t id = 0;                // the requester's own number for this request (echoed in notices)
+  Kind kind = None;
+  Target target = NoTarget;
+  int8_t glance = -1;             // -1 don't care, 0 gaze, 1 glance
+  int8_t moveEyes = -1;           // -1 don't care, 0 attention shift only, 1 move the eyes
+  bool hasMinDistance = false;    // false: no minimum distance
+  std::array<uint8_t, 3> pad_{};
   std::array<char, 32> feature{}; // search: the feature name, NUL-terminated
 
   std::string_view featureName() const;
@@ -58,11 +60,13 @@ struct RequestStatus {
   enum Kind : uint8_t { Attended, Rejected, Busy, Removed, Found };
   uint64_t requester = 0;
   uint32_t id = 0;
+  int32_t object = -1;  // the object concerned (Found: the object found), or -1
   Kind status = Attended;
   EventReason reason = EventReason::None;
-  int32_t object = -1;  // the object concerned (Found: the object found), or -1
+  std::array<uint8_t, 6> pad_{};
   bool operator==(const RequestStatus&) const = default;
 };
+static_assert(sizeof(AttentionRequest) == 96 && sizeof(RequestStatus) == 24, "no implicit padding");
 const char* requestStatusName(RequestStatus::Kind k);
 
 // The comms of one actor's request channel (bundle actors.<id>.requests).

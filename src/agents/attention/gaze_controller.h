@@ -10,6 +10,7 @@
 //  - The shoulders turn half as far as the head once the head is beyond the shoulder threshold
 //    (yaw), at half the head's speed; otherwise they go back to straight.
 //  - Keep head still / keep shoulders still freeze them where they are.
+#include <array>
 #include <cstdint>
 
 namespace gp {
@@ -32,6 +33,7 @@ class GazeController {
   struct State {
     double headYaw = 0, headPitch = 0, shoulderYaw = 0;  // deg, relative to the body
     uint8_t headMoving = 0;  // the head is turning towards the target (keeps following it)
+    std::array<uint8_t, 7> pad_{};  // no implicit padding: snapshots are bit-exact
     bool operator==(const State&) const = default;
   };
 

@@ -3,7 +3,7 @@
 namespace gp {
 
 void MonitorList::add(const AttentionRequest& r, double now) {
-  Entry e{r, 0};
+  Entry e{r, 0, 0};
   if (e.request.nextLookTime < 0) e.request.nextLookTime = now;
   if (!(e.request.interval > 0)) e.request.interval = 1.0;
   entries_.push_back(e);

@@ -17,6 +17,7 @@ class MonitorList {
   struct Entry {
     AttentionRequest request;
     int32_t looks = 0;  // looks started so far
+    int32_t pad_ = 0;   // no implicit padding: snapshots are bit-exact
     bool operator==(const Entry&) const = default;
   };
 
