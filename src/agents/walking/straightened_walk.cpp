@@ -15,12 +15,13 @@ void restFootHeights(const Skeleton& s, float& ankleRest, float& toeRest) {
   toeRest = (a >= 0 && t >= 0) ? p[static_cast<size_t>(t)].y - (p[static_cast<size_t>(a)].y - ankleRest) : 0.02f;
 }
 
-FootFrame footFrame(const std::vector<glm::vec3>& jp, int ankle, int toe, float ankleRest, float toeRest) {
+FootFrame footFrame(const std::vector<RigidTransform>& fk, int ankle, int toe, float ankleRest, float toeRest) {
   FootFrame f;
-  f.ankle = jp[static_cast<size_t>(ankle)];
-  f.toe = jp[static_cast<size_t>(toe)];
-  const glm::vec2 d{f.toe.x - f.ankle.x, f.toe.z - f.ankle.z};
-  f.yaw = glm::length(d) > 1e-6f ? yawOf(d) : 0.0f;
+  f.ankle = fk[static_cast<size_t>(ankle)].translation;
+  f.toe = fk[static_cast<size_t>(toe)].translation;
+  // The sideways (x) axis of a foot at yaw y is (cos y, 0, -sin y).
+  const glm::vec3 side = fk[static_cast<size_t>(ankle)].rotation * glm::vec3(1, 0, 0);
+  f.yaw = std::hypot(side.x, side.z) > 1e-6f ? std::atan2(-side.z, side.x) : 0.0f;
   f.sole = std::min(f.ankle.y - ankleRest, f.toe.y - toeRest);
   return f;
 }
@@ -78,7 +79,7 @@ StraightenedWalk StraightenedWalk::fromClip(const MotionClip& clip, const Straig
   restFootHeights(s, ankleRest, toeRest);
   w.poses_.resize(static_cast<size_t>(n));
   for (int f = 0; f < 2; ++f) w.feet_[f].resize(static_cast<size_t>(n));
-  std::vector<glm::vec3> jp;
+  std::vector<RigidTransform> jp;
   for (int i = 0; i < n; ++i) {
     Pose p = raw[static_cast<size_t>(i)];
     const float h = w.heading_[static_cast<size_t>(i)];
@@ -87,7 +88,7 @@ StraightenedWalk StraightenedWalk::fromClip(const MotionClip& clip, const Straig
     const glm::vec2 c = rawPath[static_cast<size_t>(i)];
     pt = inv * (pt - glm::vec3(c.x, 0.0f, c.y));
     p.rotation[static_cast<size_t>(pelvis)] = glm::normalize(inv * p.rotation[static_cast<size_t>(pelvis)]);
-    jp = jointPositions(s, p);
+    forwardKinematics(s, p, jp);
     for (int f = 0; f < 2; ++f) w.feet_[f][static_cast<size_t>(i)] = footFrame(jp, ankle[f], toe[f], ankleRest, toeRest);
     w.poses_[static_cast<size_t>(i)] = std::move(p);
   }

@@ -15,7 +15,8 @@ namespace gp {
 struct FootFrame {
   glm::vec3 ankle{0.0f};
   glm::vec3 toe{0.0f};   // the ball of the foot: the point Ground keeps still
-  float yaw = 0.0f;      // radians, direction ankle -> toe on the floor
+  float yaw = 0.0f;      // radians, heading of the foot: from its sideways axis, which a heel or toe
+                         // roll (pitch) leaves alone
   float sole = 0.0f;     // metres, estimated height of the sole's lowest point (root-space y)
   PlanarFrame planar() const { return {{toe.x, toe.z}, yaw}; }
 };
@@ -59,7 +60,8 @@ class StraightenedWalk {
 
 // The feet of a (straightened) pose; joints from the skeleton's roles. `ankleRest`, `toeRest`:
 // heights of those joints above the sole in the rest pose (metres).
-FootFrame footFrame(const std::vector<glm::vec3>& jointPos, int ankle, int toe, float ankleRest, float toeRest);
+// `fk`: root-space joint transforms of a mannequin-like skeleton (feet forward in the rest pose).
+FootFrame footFrame(const std::vector<RigidTransform>& fk, int ankle, int toe, float ankleRest, float toeRest);
 // Rest heights above the sole of the ankle and toe joints of `s` (from its rest pose; the sole is
 // 0.07 leg-lengths/0.86 below the ankle, as for the mannequin).
 void restFootHeights(const Skeleton& s, float& ankleRest, float& toeRest);

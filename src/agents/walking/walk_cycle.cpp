@@ -57,11 +57,19 @@ WalkCycle WalkCycle::fromStraightened(const StraightenedWalk& w, const FootfallR
   for (int ft = 0; ft < 2; ++ft) c.feet_[ft].resize(static_cast<size_t>(n));
   double floorSum = 0;
   for (int k = 0; k < n; ++k) {
-    const auto jp = jointPositions(c.skeleton_, c.poses_[static_cast<size_t>(k)]);
+    const auto jp = forwardKinematics(c.skeleton_, c.poses_[static_cast<size_t>(k)]);
     for (int ft = 0; ft < 2; ++ft) c.feet_[ft][static_cast<size_t>(k)] = footFrame(jp, ankle[ft], toe[ft], ankleRest, toeRest);
     floorSum += c.feet_[c.plantedAt(static_cast<float>(k) * c.dt_)][static_cast<size_t>(k)].sole;
   }
   c.floor_ = static_cast<float>(floorSum / n);
+  for (int ft = 0; ft < 2; ++ft) {
+    auto& cum = c.cum_[ft];
+    cum.assign(static_cast<size_t>(n) + 1, 0.0f);
+    for (int k = 0; k < n; ++k) {
+      const glm::vec3 a = c.feet_[ft][static_cast<size_t>(k)].toe, b = c.feet_[ft][static_cast<size_t>((k + 1) % n)].toe;
+      cum[static_cast<size_t>(k) + 1] = cum[static_cast<size_t>(k)] + std::hypot(b.x - a.x, b.z - a.z);
+    }
+  }
   // Normal steps and Ground's travel over the cycle.
   const int x = c.first_, y = 1 - x;
   c.step_[y] = c.foot(x, c.second_).planar().inverse() * c.foot(y, c.second_).planar();
@@ -138,6 +146,25 @@ FootFrame WalkCycle::foot(int foot, float phase) const {
   return r;
 }
 
-float WalkCycle::stepLength() const { return 0.5f * (step_[0].p.y + step_[1].p.y); }
+glm::vec2 WalkCycle::stepVector(int landingFoot) const {
+  const float ph = footfallPhase(landingFoot);
+  return foot(landingFoot, ph).planar().p - foot(1 - landingFoot, ph).planar().p;
+}
+
+float WalkCycle::toePath(int foot, float p0, float p1) const {
+  const auto& cum = cum_[foot == 1 ? 1 : 0];
+  if (cum.empty() || !std::isfinite(p0) || !std::isfinite(p1) || p1 <= p0) return 0.0f;
+  const float total = cum.back();
+  auto at = [&](float p) {  // path from the start of p's cycle, plus whole cycles before it
+    const float cycles = std::floor(p / period_);
+    const float s = (p - cycles * period_) / dt_;
+    const size_t i = std::min(cum.size() - 2, static_cast<size_t>(std::max(0.0f, s)));
+    const float u = std::clamp(s - static_cast<float>(i), 0.0f, 1.0f);
+    return cycles * total + cum[i] + u * (cum[i + 1] - cum[i]);
+  };
+  return at(p1) - at(p0);
+}
+
+float WalkCycle::stepLength() const { return 0.5f * (stepVector(0).y + stepVector(1).y); }
 
 }  // namespace gp

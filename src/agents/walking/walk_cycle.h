@@ -34,7 +34,9 @@ class WalkCycle {
   FootFrame foot(int foot, float phase) const;
   // The landing foot's planar frame relative to the planted (other) foot at its footfall.
   PlanarFrame normalStep(int landingFoot) const { return step_[landingFoot]; }
-  float stepLength() const;   // mean forward component of the two normal steps (m)
+  float stepLength() const;   // mean forward component of the two normal steps, body frame (m)
+  // The landing foot's toe minus the planted foot's toe at the landing, body frame (x left, z forward).
+  glm::vec2 stepVector(int landingFoot) const;
   float strideLength() const { return stride_; }   // Ground's travel over one cycle (m)
   float speed() const { return period_ > 0 ? stride_ / period_ : 0.0f; }  // m/s
   float clipSpeed() const { return clipSpeed_; }   // the source's pelvis speed over the cycle (m/s)
@@ -44,12 +46,16 @@ class WalkCycle {
   float swingDuration(int foot) const { return stepPeriod(foot); }
   float naturalPeak(int foot) const { return peak_[foot]; }
   int sampleCount() const { return static_cast<int>(poses_.size()); }
+  // Length of the path the foot's toe travels in the body frame (floor plane) from phase p0 to p1
+  // (seconds, p1 >= p0, may span cycles): the spatial distances d_s, d_e of Figure 6.4.
+  float toePath(int foot, float p0, float p1) const;
 
  private:
   float wrap(float phase) const;
   Skeleton skeleton_;
   std::vector<Pose> poses_;
   std::vector<FootFrame> feet_[2];
+  std::vector<float> cum_[2];  // per foot: toe path length from phase 0 to each sample, then the total
   float dt_ = 1.0f / 120.0f, period_ = 1.0f, second_ = 0.5f, leg_ = 0.86f, floor_ = -0.97f;
   float stride_ = 0.0f, clipSpeed_ = 0.0f;
   float peak_[2] = {0.5f, 0.5f};
