@@ -39,3 +39,13 @@ if(TARGET test_cli)
   add_dependencies(test_cli geppetto)
   target_compile_definitions(test_cli PRIVATE GEPPETTO_BINARY="$<TARGET_FILE:geppetto>")
 endif()
+
+# End-to-end GUI tests: the real `geppetto view` under Xvfb driven by xdotool (77 = skipped).
+file(GLOB e2e_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/e2e_*.sh)
+if(TARGET geppetto AND GEPPETTO_GUI)
+  foreach(script ${e2e_scripts})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME ${name} COMMAND ${script} $<TARGET_FILE:geppetto> ${CMAKE_CURRENT_BINARY_DIR}/${name})
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 RUN_SERIAL TRUE)
+  endforeach()
+endif()

@@ -12,7 +12,7 @@
 namespace gp::cli {
 
 struct SceneDrawState {
-  std::unique_ptr<Simulation> sim;
+  std::shared_ptr<Simulation> sim;  // owned here, or borrowed (renderSourceFor)
   std::unordered_map<const MeshData*, render::MeshPtr> meshes;  // world mesh -> GPU-side mesh
   Skeleton mannequin = Skeleton::mannequin();
   std::vector<std::pair<render::MeshPtr, BodyPart>> body;  // built once, shared by every actor
@@ -30,6 +30,21 @@ RenderSource openRenderSource(const std::string& scenePath) {
   }
   s.frameCount = st->sim->scene().frames;
   s.fps = st->sim->scene().fps;
+  s.state = std::move(st);
+  return s;
+}
+
+RenderSource renderSourceFor(Simulation& sim, const std::string& title) {
+  RenderSource s;
+  s.scenePath = title;
+  auto st = std::make_shared<SceneDrawState>();
+  st->sim = std::shared_ptr<Simulation>(&sim, [](Simulation*) {});
+  for (BodyPart& part : buildBodyMesh(st->mannequin)) {
+    render::MeshData md{part.positions, part.normals, part.indices};
+    st->body.emplace_back(std::make_shared<render::Mesh>(std::move(md), part.name), part);
+  }
+  s.frameCount = sim.scene().frames;
+  s.fps = sim.scene().fps;
   s.state = std::move(st);
   return s;
 }

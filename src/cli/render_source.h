@@ -9,6 +9,10 @@
 
 #include "gui/render/demo_scene.h"
 
+namespace gp {
+class Simulation;
+}
+
 namespace gp::cli {
 
 struct SceneDrawState;  // a running Simulation plus the meshes built for it
@@ -22,6 +26,9 @@ struct RenderSource {
 
 // Opens a scene for drawing; throws gp::Error for a file that cannot be drawn.
 RenderSource openRenderSource(const std::string& scenePath);
+// Draws a Simulation owned elsewhere (the viewer's Document); `sim` must outlive the source.
+// `title` names it (RenderSource::scenePath).
+RenderSource renderSourceFor(gp::Simulation& sim, const std::string& title);
 // Everything drawn at `frame` (0 <= frame < frameCount), with the cameras it offers: the scene's
 // named cameras and each actor's pose for follow:/face: cameras.
 render::DemoFrame buildRenderScene(const RenderSource& source, int frame);

@@ -10,29 +10,13 @@
 #include "gui/render/frame_sink.h"
 #include "gui/render/headless_renderer.h"
 #include "gui/render/progress_bar.h"
+#include "agents/scene/document.h"
+#include "gui/scene_viewer_model.h"
 #include "gui/viewer_app.h"
 
 namespace gp::cli {
 
 namespace {
-
-// The viewer's window onto a RenderSource. The simulation, selection menus and edits belong to
-// the lead's model; this one only draws.
-class SourceModel : public gui::ViewerModel {
- public:
-  explicit SourceModel(RenderSource s) : src_(std::move(s)) {}
-  std::string title() const override { return src_.scenePath.empty() ? "demo scene" : src_.scenePath; }
-  int frameCount() const override { return src_.frameCount; }
-  double framesPerSecond() const override { return src_.fps; }
-  void buildFrame(int frame, render::RenderScene& scene, render::CameraTargets& cameras) override {
-    render::DemoFrame f = buildRenderScene(src_, frame);
-    scene = std::move(f.scene);
-    cameras = std::move(f.cameras);
-  }
-
- private:
-  RenderSource src_;
-};
 
 struct ViewOptions {
   CommonOptions common;
@@ -73,13 +57,53 @@ int runView(ViewOptions o) {
   // No scene named: the default scene (the street), as `geppetto` with no arguments promises.
   if (o.scene.empty()) o.scene = std::string(GEPPETTO_SOURCE_DIR) + "/assets/scenes/street.json";
   if (o.scene == "demo") o.scene.clear();
-  RenderSource src = openRenderSource(o.scene);
+  // A scene file opens as a Document (the scene, its sidecar of edits, undo); the preview and the
+  // window draw its Simulation through the same RenderSource code as `geppetto render`.
+  std::unique_ptr<Document> doc;
+  RenderSource src;
+  if (o.scene.empty()) {
+    src = openRenderSource("");
+  } else {
+    doc = Document::open(o.scene);
+    src = renderSourceFor(doc->sim(), o.scene);
+  }
   const glm::ivec2 size = parseSize(o.size);
   o.viewer.width = size.x;
   o.viewer.height = size.y;
   if (!o.common.frames.empty()) o.viewer.startFrame = parseFrames(o.common.frames, src.frameCount).first;
   if (!gui::displayNamed()) return preview(src, o, "there is no display (DISPLAY is not set)");
-  SourceModel model(src);
+  if (o.scene.empty()) {
+    // The built-in demo has no Document to edit: draw it read-only.
+    struct DemoModel : gui::ViewerModel {
+      RenderSource src;
+      std::string title() const override { return "demo scene"; }
+      int frameCount() const override { return src.frameCount; }
+      double framesPerSecond() const override { return src.fps; }
+      void buildFrame(int frame, render::RenderScene& scene, render::CameraTargets& cameras) override {
+        render::DemoFrame f = buildRenderScene(src, frame);
+        scene = std::move(f.scene);
+        cameras = std::move(f.cameras);
+      }
+    } demo;
+    demo.src = src;
+    try {
+      return gui::runViewer(demo, o.viewer);
+    } catch (const gui::DisplayUnavailable& e) {
+      return preview(src, o, e.what());
+    }
+  }
+  const std::string title = o.scene;
+  gui::SceneViewerModel model(
+      *doc,
+      [title](Simulation& sim) -> gui::FrameDrawer {
+        RenderSource s = renderSourceFor(sim, title);
+        return [s](int frame, render::RenderScene& scene, render::CameraTargets& cameras) {
+          render::DemoFrame f = buildRenderScene(s, frame);
+          scene = std::move(f.scene);
+          cameras = std::move(f.cameras);
+        };
+      },
+      o.viewer.logEvents);
   try {
     return gui::runViewer(model, o.viewer);
   } catch (const gui::DisplayUnavailable& e) {

@@ -12,7 +12,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <memory>
+#include <optional>
 
 #include "gui/playback.h"
 #include "gui/render/image.h"
@@ -159,8 +161,28 @@ class App {
     }
     const bool overUi = io.WantCaptureMouse;
     for (int b = 0; b < 3; ++b)
-      if (io.MouseClicked[b] && !overUi && inView(io.MousePos) && dragButton_ < 0) dragButton_ = b;
-    if (dragButton_ >= 0) {
+      if (io.MouseClicked[b] && !overUi && inView(io.MousePos) && dragButton_ < 0) {
+        dragButton_ = b;
+        // A left press on the selected item may start moving it (the model decides).
+        modelDrag_ = false;
+        if (b == 0 && !io.KeyShift && selected_ != 0) {
+          const auto hit = pickAt(io.MouseClickedPos[0]);
+          if (hit && hit->pickId == selected_) modelDrag_ = model_.dragStart(playback_.frame(), *hit);
+          if (modelDrag_ && opt_.logEvents) std::printf("drag: start id %u\n", hit->pickId), std::fflush(stdout);
+        }
+      }
+    if (dragButton_ >= 0 && modelDrag_) {
+      const bool dragging = io.MouseDragMaxDistanceSqr[dragButton_] > 9.0f;
+      if (dragging && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f))
+        if (const auto g = groundAt(io.MousePos)) model_.dragTo(playback_.frame(), *g);
+      if (io.MouseReleased[dragButton_]) {
+        if (!dragging) click(dragButton_, io.MouseClickedPos[dragButton_]);
+        model_.dragEnd(playback_.frame());
+        if (opt_.logEvents) std::printf("drag: end\n"), std::fflush(stdout);
+        dragButton_ = -1;
+        modelDrag_ = false;
+      }
+    } else if (dragButton_ >= 0) {
       // A press that moves less than 3 pixels from where it started is a click, not a drag.
       // The delta of the press frame itself is the jump to the press point, so it is skipped.
       const ImVec2 d = io.MouseDelta;
@@ -179,6 +201,18 @@ class App {
       takeOverCamera();
       orbit_ = render::orbitZoom(orbit_, io.MouseWheel);
     }
+  }
+
+  render::Camera viewCamera() const {
+    return cameraSpec_.empty() ? render::orbitCamera(orbit_) : render::chooseCamera(cameraSpec_, targets_, render::orbitCamera(orbit_));
+  }
+  std::optional<render::PickHit> pickAt(ImVec2 mouse) const {
+    render::Picker picker;
+    picker.build(scene_);
+    return picker.pick(viewCamera(), glm::vec2(mouse.x, mouse.y) - viewOrigin(), glm::ivec2(viewSize()));
+  }
+  std::optional<glm::vec3> groundAt(ImVec2 mouse) const {
+    return render::hitGroundPlane(render::screenRay(viewCamera(), glm::vec2(mouse.x, mouse.y) - viewOrigin(), glm::ivec2(viewSize())));
   }
 
   void click(int button, ImVec2 mouse) {
@@ -306,7 +340,8 @@ class App {
     ImGui::Begin("Controls", &showHelp_, ImGuiWindowFlags_AlwaysAutoResize);
     ImGui::TextUnformatted(
         "Left drag: orbit    Right/middle drag or Shift+left drag: pan    Wheel: zoom\n"
-        "Left click: select (and pick)    F: frame selection    G: grid\n"
+        "Left click: select (and pick)    Left drag on the selected object: move it (a key)\n"
+        "F: frame selection    G: grid    Ctrl+Z / Ctrl+Y: undo / redo    Ctrl+S: save\n"
         "Space: play/pause    Left/Right: step    Home: first frame    Ctrl+Q: quit");
     ImGui::End();
   }
@@ -322,6 +357,13 @@ class App {
     if (layoutFrames_ == 1) {
       const glm::vec2 o = viewOrigin(), s = viewSize();
       std::printf("layout: view %.0f %.0f %.0f %.0f\n", o.x, o.y, o.x + s.x, o.y + s.y);
+      // Where each pickable thing is on screen (its bounding box's centre), for scripts to click.
+      std::map<uint32_t, Bounds> byId;
+      for (const auto& it : scene_.items)
+        if (it.pickId != 0) byId[it.pickId].add(it);
+      for (const auto& [id, b] : byId)
+        if (const auto px = render::projectToPixel(viewCamera(), (b.lo + b.hi) * 0.5f, glm::ivec2(s)))
+          std::printf("layout: pick %u %.0f %.0f\n", id, px->x + o.x, px->y + o.y);
       std::fflush(stdout);
     }
     layoutLogged_ = ++layoutFrames_ >= 2;
@@ -356,6 +398,7 @@ class App {
   int layoutFrames_ = 0;
   uint32_t selected_ = 0;
   int dragButton_ = -1;
+  bool modelDrag_ = false;  // the left drag in progress moves an item (the model's), not the camera
   float menuH_ = 19.0f, timelineH_ = 60.0f;
   double uiFps_ = 60.0;
   std::string glInfo_;

@@ -38,6 +38,15 @@ class ViewerModel {
                        const std::optional<glm::vec3>& ground) {
     (void)frame, (void)button, (void)hit, (void)ground;
   }
+  // A left drag that starts on the selected item moves it instead of orbiting if dragStart
+  // returns true; dragTo then gets the ground point (y = 0) under the cursor whenever it moves,
+  // and dragEnd comes once at the release.
+  virtual bool dragStart(int frame, const render::PickHit& hit) {
+    (void)frame, (void)hit;
+    return false;
+  }
+  virtual void dragTo(int frame, const glm::vec3& ground) { (void)frame, (void)ground; }
+  virtual void dragEnd(int frame) { (void)frame; }
 };
 
 }  // namespace gp::gui

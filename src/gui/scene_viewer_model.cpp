@@ -1,0 +1,351 @@
+#include "gui/scene_viewer_model.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace gp::gui {
+
+namespace {
+// Disabled widgets (ImGui 1.86 has BeginDisabled) with a tooltip saying why.
+void disabledItem(const char* label, const char* why) {
+  ImGui::BeginDisabled();
+  ImGui::MenuItem(label);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", why);
+}
+}  // namespace
+
+SceneViewerModel::SceneViewerModel(Document& doc, DrawerFactory drawers, bool logEvents)
+    : doc_(doc), drawers_(std::move(drawers)), log_(logEvents) {
+  if (!doc_.scene().actors.empty()) actor_ = doc_.scene().actors.front().id;
+}
+
+std::string SceneViewerModel::title() const {
+  const std::string name = doc_.path().empty() ? std::string("untitled scene") : doc_.path();
+  return doc_.canUndo() ? name + " (edited)" : name;
+}
+
+void SceneViewerModel::update(int currentFrame, double budgetSeconds) { doc_.computeSlice(currentFrame, budgetSeconds); }
+
+void SceneViewerModel::buildFrame(int frame, render::RenderScene& scene, render::CameraTargets& cameras) {
+  if (drawerGeneration_ != doc_.generation() || !drawer_) {
+    drawer_ = drawers_(doc_.sim());
+    drawerGeneration_ = doc_.generation();
+  }
+  // Only frames already computed are drawn (the first one is computed if need be), so drawing
+  // never waits on the simulation.
+  const int ready = doc_.framesReady();
+  drawer_(ready > 0 ? std::min(frame, ready - 1) : 0, scene, cameras);
+  // Destinations of the selected actor: small markers on the ground.
+  for (const ActorDesc& a : doc_.scene().actors) {
+    if (a.id != actor_) continue;
+    for (const glm::vec3& d : a.destinations) {
+      render::Line l;
+      l.colour = glm::vec3(1.0f, 0.5f, 0.1f);
+      l.onTop = true;
+      l.a = d + glm::vec3(-0.15f, 0.02f, 0), l.b = d + glm::vec3(0.15f, 0.02f, 0);
+      scene.lines.push_back(l);
+      l.a = d + glm::vec3(0, 0.02f, -0.15f), l.b = d + glm::vec3(0, 0.02f, 0.15f);
+      scene.lines.push_back(l);
+    }
+  }
+}
+
+void SceneViewerModel::logged(const std::string& what) {
+  status_ = what;
+  if (log_) std::printf("edit: %s\n", what.c_str()), std::fflush(stdout);
+}
+
+template <class F>
+void SceneViewerModel::guarded(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    status_ = std::string("error: ") + e.what();
+    if (log_) std::printf("error: %s\n", e.what()), std::fflush(stdout);
+  }
+}
+
+void SceneViewerModel::layout(const std::string& name, float frameWidth) {
+  if (!log_ || menuFrames_ != 2) return;  // the popup's second frame has its final sizes
+  const ImVec2 lo = ImGui::GetItemRectMin();
+  ImVec2 hi = ImGui::GetItemRectMax();
+  if (frameWidth > 0) hi.x = lo.x + frameWidth;  // the slider itself, without its label
+  std::printf("layout: %s %.0f %.0f %.0f %.0f\n", name.c_str(), lo.x, lo.y, hi.x, hi.y);
+  std::fflush(stdout);
+}
+
+PhysicalObject* SceneViewerModel::objectOfPick(uint32_t pickId) const {
+  const auto& all = doc_.sim().world().all();
+  if (pickId == 0 || pickId > all.size()) return nullptr;
+  return all[pickId - 1];
+}
+
+void SceneViewerModel::onClick(int frame, int button, const std::optional<render::PickHit>& hit,
+                               const std::optional<glm::vec3>& ground) {
+  (void)button;
+  if (!hit && ground && addingDestinations_ && !actor_.empty()) {
+    guarded([&] {
+      doc_.addDestination(actor_, *ground);
+      logged("destination for " + actor_ + " at " + std::to_string(ground->x) + " " + std::to_string(ground->z));
+    });
+    return;
+  }
+  PhysicalObject* o = hit ? objectOfPick(hit->pickId) : nullptr;
+  if (!o) {
+    menu_ = Menu::None;
+    return;
+  }
+  (void)frame;
+  if (*o->person.ptr() && doc_.sim().findActor(o->id())) {
+    actor_ = o->id();
+    menu_ = Menu::Actor;
+    if (log_) std::printf("select: actor %s\n", actor_.c_str()), std::fflush(stdout);
+  } else {
+    object_ = o->id();
+    menu_ = Menu::Object;
+  }
+  openPending_ = true;
+  menuFrames_ = 0;
+}
+
+bool SceneViewerModel::dragStart(int frame, const render::PickHit& hit) {
+  PhysicalObject* o = objectOfPick(hit.pickId);
+  if (!o) return false;
+  dragObject_ = o->id();
+  dragFrame_ = frame;
+  dragMoved_ = false;
+  return true;
+}
+
+void SceneViewerModel::dragTo(int frame, const glm::vec3& ground) {
+  (void)frame;
+  if (dragObject_.empty()) return;
+  guarded([&] {
+    doc_.moveObject(dragObject_, dragFrame_, glm::vec3(ground.x, 0.0f, ground.z), /*mergeWithLast=*/dragMoved_);
+    dragMoved_ = true;
+  });
+}
+
+void SceneViewerModel::dragEnd(int frame) {
+  (void)frame;
+  if (dragMoved_) {
+    const PhysicalObject* o = doc_.sim().world().find(dragObject_);
+    const glm::vec3 p = o ? o->position.keys().at(dragFrame_)->value : glm::vec3(0);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "move %s at frame %d to %.3f %.3f %.3f", dragObject_.c_str(), dragFrame_, p.x, p.y, p.z);
+    logged(buf);
+  }
+  dragObject_.clear();
+  dragMoved_ = false;
+}
+
+bool SceneViewerModel::attentionWired() const {
+  if (actor_.empty()) return false;
+  const CommBundle& root = doc_.sim().timeline().root();
+  return root.find("actors." + actor_ + ".requests.in") && root.find("actors." + actor_ + ".gaze.focus_object");
+}
+
+void SceneViewerModel::request(int frame, RequestDesc r, const std::string& what) {
+  r.time = frame / doc_.scene().fps;
+  guarded([&] {
+    doc_.addRequest(actor_, r);
+    logged(what);
+  });
+}
+
+void SceneViewerModel::drawMenus() {
+  if (ImGui::BeginMenu("Edit")) {
+    const std::string u = doc_.canUndo() ? "Undo " + doc_.undoLabel() : std::string("Undo");
+    const std::string r = doc_.canRedo() ? "Redo " + doc_.redoLabel() : std::string("Redo");
+    if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, doc_.canUndo())) doc_.undo(), logged("undo");
+    if (ImGui::MenuItem(r.c_str(), "Ctrl+Y", false, doc_.canRedo())) doc_.redo(), logged("redo");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save", "Ctrl+S", false, !doc_.path().empty()))
+      guarded([&] { doc_.save(), logged("saved " + doc_.path()); });
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Actor")) {
+    for (const auto& a : doc_.sim().actors())
+      if (ImGui::MenuItem(a->id().c_str(), nullptr, a->id() == actor_)) actor_ = a->id();
+    ImGui::EndMenu();
+  }
+}
+
+void SceneViewerModel::paramSliders(CommBundle& bundle, int frame, const char* group) {
+  for (const std::string& name : bundle.commOrder()) {
+    CommBase* c = bundle.find(name);
+    if (!c || c->kind() == CommKind::Continuous) continue;
+    const CommInfo& info = c->info();
+    const std::string id = name + "##" + c->path();
+    const float frameWidth = ImGui::CalcItemWidth();
+    bool changed = false;
+    double v = 0;
+    if (c->type() == typeid(double)) {
+      float f = static_cast<float>(*static_cast<Comm<double>*>(c)->ptr());
+      changed = std::isfinite(info.min) && std::isfinite(info.max)
+                    ? ImGui::SliderFloat(id.c_str(), &f, float(info.min), float(info.max), "%.3f")
+                    : ImGui::DragFloat(id.c_str(), &f, 0.01f, 0, 0, "%.3f");
+      v = f;
+    } else if (c->type() == typeid(int)) {
+      int i = *static_cast<Comm<int>*>(c)->ptr();
+      const int lo = std::isfinite(info.min) ? int(info.min) : 0, hi = std::isfinite(info.max) ? int(info.max) : 100;
+      changed = ImGui::SliderInt(id.c_str(), &i, lo, hi);
+      v = i;
+    } else if (c->type() == typeid(bool)) {
+      bool b = *static_cast<Comm<bool>*>(c)->ptr();
+      changed = ImGui::Checkbox(id.c_str(), &b);
+      v = b ? 1 : 0;
+    } else {
+      continue;  // directions and text: not slider material
+    }
+    layout(std::string(group) + "." + name, c->type() == typeid(bool) ? 0.0f : frameWidth);
+    if (ImGui::IsItemHovered() && !info.doc.empty()) ImGui::SetTooltip("%s\n%s", c->path().c_str(), info.doc.c_str());
+    if (changed) {
+      const std::string path = c->path();
+      guarded([&] {
+        const double w = doc_.setComm(path, frame, v, /*mergeWithLast=*/activeSlider_ == path);
+        activeSlider_ = path;
+        logged("set " + path + " = " + std::to_string(w) + " at frame " + std::to_string(frame));
+      });
+    }
+    if (ImGui::IsItemDeactivated()) activeSlider_.clear();
+  }
+}
+
+void SceneViewerModel::objectMenu(int frame) {
+  PhysicalObject* o = doc_.sim().world().find(object_);
+  if (!o) return ImGui::CloseCurrentPopup();
+  ImGui::TextColored(ImVec4(1, 0.85f, 0.4f, 1), "%s", o->id().c_str());
+  const glm::vec3 p = *o->position.ptr();
+  ImGui::TextDisabled("at %.2f %.2f %.2f m, frame %d", p.x, p.y, p.z, frame);
+  ImGui::Separator();
+  ImGui::TextUnformatted("Features");
+  if (o->features().commOrder().empty()) ImGui::TextDisabled("  (none)");
+  paramSliders(o->features(), frame, "feature");
+  ImGui::TextUnformatted("Flags");
+  for (Comm<bool>* f : {&o->moving, &o->avoid, &o->occluding}) {
+    bool b = *f->ptr();
+    const std::string name = f->path().substr(f->path().rfind('.') + 1);
+    if (ImGui::Checkbox(name.c_str(), &b))
+      guarded([&] {
+        doc_.setComm(f->path(), frame, b ? 1 : 0);
+        logged("set " + f->path() + " = " + (b ? "true" : "false"));
+      });
+    layout("flag." + name);
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
+  ImGui::Separator();
+  if (actor_.empty()) {
+    ImGui::TextDisabled("no actor to act (the scene has none)");
+    return;
+  }
+  ImGui::Text("%s can:", actor_.c_str());
+  const bool attention = attentionWired();
+  const char* noAttention = "needs the attention manager (src/agents/attention) running in the Simulation";
+  struct Act {
+    const char* label;
+    RequestDesc::Kind kind;
+    int glance;
+  };
+  const Act acts[] = {{"Glance at it", RequestDesc::Immediate, 1},
+                      {"Gaze at it", RequestDesc::Immediate, 0},
+                      {"Monitor it", RequestDesc::Monitor, -1},
+                      {"Stop monitoring it", RequestDesc::Purge, -1}};
+  for (const Act& a : acts) {
+    if (!attention) {
+      disabledItem(a.label, noAttention);
+    } else {
+      if (ImGui::MenuItem(a.label)) {
+        RequestDesc r;
+        r.kind = a.kind;
+        r.target = RequestDesc::Object;
+        r.object = o->id();
+        r.glance = a.glance;
+        if (a.kind == RequestDesc::Monitor) r.interval = 2.0;  // s between looks
+        request(frame, r, std::string(a.label) + " (" + actor_ + ", " + o->id() + ", frame " + std::to_string(frame) + ")");
+        ImGui::CloseCurrentPopup();
+      }
+    }
+    layout(std::string("action.") + a.label);
+  }
+  disabledItem("Walk to it", "needs the walking agents (chapter 6), which are not in the Simulation yet");
+  layout("action.Walk to it");
+  disabledItem("Invoke competence", "needs competences (issue 7), which are not in the library yet");
+}
+
+void SceneViewerModel::actorMenu(int frame) {
+  const Actor* a = doc_.sim().findActor(actor_);
+  if (!a) return ImGui::CloseCurrentPopup();
+  ImGui::TextColored(ImVec4(0.5f, 0.9f, 1, 1), "%s (selected)", a->id().c_str());
+  ImGui::TextDisabled("parameters are keyed at frame %d", frame);
+  ImGui::Separator();
+  if (ImGui::CollapsingHeader("Attention (4.4.5)", ImGuiTreeNodeFlags_DefaultOpen)) paramSliders(a->attention(), frame, "attention");
+  if (ImGui::CollapsingHeader("Walking (chapter 6)")) paramSliders(a->walking(), frame, "walking");
+  if (ImGui::CollapsingHeader("Destinations", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const ActorDesc* d = nullptr;
+    for (const ActorDesc& x : doc_.scene().actors)
+      if (x.id == actor_) d = &x;
+    if (d) {
+      for (size_t i = 0; i < d->destinations.size(); ++i) {
+        const glm::vec3 p = d->destinations[i];
+        ImGui::Text("%zu: %.2f %.2f %.2f", i, p.x, p.y, p.z);
+        ImGui::SameLine();
+        if (ImGui::SmallButton(("remove##dest" + std::to_string(i)).c_str())) {
+          guarded([&] {
+            doc_.removeDestination(actor_, i);
+            logged("removed destination " + std::to_string(i) + " of " + actor_);
+          });
+          break;
+        }
+      }
+    }
+    ImGui::Checkbox("Add destinations by clicking the ground", &addingDestinations_);
+    layout("destinations.add");
+    ImGui::TextDisabled("(walking agents, chapter 6, will follow them)");
+  }
+  ImGui::Separator();
+  disabledItem("Search for a target for a contact", "needs competences (issue 7), which are not in the library yet");
+  disabledItem("React to approaching objects for a contact", "needs competences (issue 7), which are not in the library yet");
+}
+
+void SceneViewerModel::drawWindows(int currentFrame) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantTextInput && io.KeyCtrl) {
+    if (ImGui::IsKeyPressed('Z') && doc_.canUndo()) doc_.undo(), logged("undo");
+    if (ImGui::IsKeyPressed('Y') && doc_.canRedo()) doc_.redo(), logged("redo");
+    if (ImGui::IsKeyPressed('S') && !doc_.path().empty()) guarded([&] { doc_.save(), logged("saved " + doc_.path()); });
+  }
+  if (openPending_) {
+    ImGui::OpenPopup(menu_ == Menu::Actor ? "actor_menu" : "object_menu");
+    openPending_ = false;
+  }
+  ImGui::SetNextWindowSizeConstraints(ImVec2(340, 0), ImVec2(460, io.DisplaySize.y * 0.8f));
+  if (ImGui::BeginPopup("object_menu")) {
+    ++menuFrames_;
+    objectMenu(currentFrame);
+    ImGui::EndPopup();
+  }
+  ImGui::SetNextWindowSizeConstraints(ImVec2(380, 0), ImVec2(480, io.DisplaySize.y * 0.8f));
+  if (ImGui::BeginPopup("actor_menu")) {
+    ++menuFrames_;
+    actorMenu(currentFrame);
+    ImGui::EndPopup();
+  }
+  // A status line over the view's bottom-left corner: the selection and the last edit.
+  ImGui::SetNextWindowPos(ImVec2(8, io.DisplaySize.y - 110), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.55f);
+  ImGui::Begin("##status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs);
+  ImGui::Text("actor: %s   computed %d/%d%s", actor_.empty() ? "(none)" : actor_.c_str(), doc_.framesReady(),
+              doc_.scene().frames, addingDestinations_ ? "   click the ground to add destinations" : "");
+  if (!status_.empty()) ImGui::TextUnformatted(status_.c_str());
+  ImGui::End();
+}
+
+}  // namespace gp::gui

@@ -1,0 +1,75 @@
+#pragma once
+// SceneViewerModel: the viewer's window onto a Document (gp::Document, the library's editing
+// API). It holds no behaviour: frames are computed by Document::computeSlice within the UI
+// frame's budget; a click on an object opens its menu (features as sliders, flags, what the
+// selected actor can do with it); a click on an actor selects it and opens its menu (attention
+// and walking parameters, one slider per comm ranged by its CommInfo; destinations); a left drag
+// on the selected object moves it on the ground at the current frame (a key); Ctrl+Z / Ctrl+Y undo
+// and redo; Ctrl+S saves. Every one of these is one Document call.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "agents/scene/document.h"
+#include "gui/viewer_model.h"
+
+namespace gp::gui {
+
+// Draws a Simulation's frame (the renderer's seam, supplied by the caller so that the viewer and
+// `geppetto render` share one drawing code).
+using FrameDrawer = std::function<void(int frame, render::RenderScene&, render::CameraTargets&)>;
+using DrawerFactory = std::function<FrameDrawer(Simulation&)>;
+
+class SceneViewerModel : public ViewerModel {
+ public:
+  // logEvents: print the menus' widget rectangles and every edit on stdout (for scripts).
+  SceneViewerModel(Document& doc, DrawerFactory drawers, bool logEvents = false);
+
+  std::string title() const override;
+  int frameCount() const override { return doc_.scene().frames; }
+  double framesPerSecond() const override { return doc_.scene().fps; }
+  int framesReady() const override { return doc_.framesReady(); }
+  void update(int currentFrame, double budgetSeconds) override;
+  void buildFrame(int frame, render::RenderScene& scene, render::CameraTargets& cameras) override;
+  void drawMenus() override;
+  void drawWindows(int currentFrame) override;
+  void onClick(int frame, int button, const std::optional<render::PickHit>& hit,
+               const std::optional<glm::vec3>& ground) override;
+  bool dragStart(int frame, const render::PickHit& hit) override;
+  void dragTo(int frame, const glm::vec3& ground) override;
+  void dragEnd(int frame) override;
+
+  const std::string& selectedActor() const { return actor_; }
+
+ private:
+  enum class Menu { None, Object, Actor };
+  PhysicalObject* objectOfPick(uint32_t pickId) const;
+  void objectMenu(int frame);
+  void actorMenu(int frame);
+  void paramSliders(CommBundle& bundle, int frame, const char* group);
+  bool attentionWired() const;
+  void request(int frame, RequestDesc r, const std::string& what);
+  void logged(const std::string& what);
+  void layout(const std::string& name, float frameWidth = 0);
+  template <class F>
+  void guarded(F&& f);
+
+  Document& doc_;
+  DrawerFactory drawers_;
+  FrameDrawer drawer_;
+  uint64_t drawerGeneration_ = ~0ull;
+  bool log_;
+  std::string actor_;         // the selected actor ("" none)
+  std::string object_;        // the object whose menu is open
+  Menu menu_ = Menu::None;
+  bool openPending_ = false;  // open the popup in the next drawWindows (inside an ImGui frame)
+  int menuFrames_ = 0;        // UI frames the popup has been open (its layout is logged on the 2nd)
+  bool addingDestinations_ = false;
+  std::string activeSlider_;  // the comm path of the slider being dragged (its steps merge)
+  std::string dragObject_;
+  int dragFrame_ = -1;
+  bool dragMoved_ = false;
+  std::string status_;        // last edit or error, shown in the status window
+};
+
+}  // namespace gp::gui
