@@ -1,0 +1,83 @@
+// Bounded memory at scale (issue 10): a 1,000-actor scene of 50,000 frames (33 minutes at 25 fps)
+// computed from the first frame to the last within a 2 GB frame cache budget, then a scrub back to
+// evicted frames. Counters: peak cache bytes, the checkpoint interval the cache ended with, frames
+// still cached, evictions, and the time of a jump to an evicted frame.
+// GEPPETTO_BENCH_SMOKE=1 (the bench_smoke test) runs 100 actors over 500 frames under 64 MB
+// instead (still over budget, so eviction and recomputation run).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <string>
+
+#include "agents/scene/simulation.h"
+
+namespace gp {
+namespace {
+
+bool smoke() {
+  const char* s = std::getenv("GEPPETTO_BENCH_SMOKE");
+  return s && *s && std::string(s) != "0";
+}
+
+SceneDescription crowd(int actors, int frames) {
+  SceneDescription s;
+  s.fps = 25;
+  s.frames = frames;
+  for (int a = 0; a < actors; ++a) {
+    ActorDesc d;
+    d.id = "actor" + std::to_string(a);
+    d.position = {static_cast<float>(a % 40) * 2.5f, 0.0f, static_cast<float>(a / 40) * 2.5f};
+    s.actors.push_back(d);
+  }
+  return s;
+}
+
+void BM_LongCrowdUnderBudget(benchmark::State& state) {
+  const bool small = smoke();
+  const int actors = small ? 100 : 1000, frames = small ? 500 : 50'000;
+  const size_t budget = small ? size_t{64} << 20 : size_t{2} << 30;
+  const SceneDescription scene = crowd(actors, frames);
+  for (auto _ : state) {
+    state.PauseTiming();
+    Simulation sim(scene, SimulationOptions{.cacheBudgetBytes = budget});
+    // Keyed paths: each actor walks a square of its own size, a key every 5 s.
+    for (size_t a = 0; a < sim.actors().size(); ++a) {
+      PhysicalObject& body = sim.actors()[a]->body();
+      const glm::vec3 start = *body.position.ptr();
+      const float r = 1.0f + static_cast<float>(a % 4);
+      const glm::vec3 corner[4] = {{0, 0, 0}, {r, 0, 0}, {r, 0, r}, {0, 0, r}};
+      for (int k = 0, f = 0; f < frames; ++k, f += 125) body.position.setKey(f, start + corner[(k + a) % 4]);
+    }
+    state.ResumeTiming();
+    Timeline& tl = sim.timeline();
+    size_t peak = 0;
+    for (int f = 0; f < frames; f += 250) {  // in slices, as the GUI computes, sampling the peak
+      while (!tl.stepTowards(std::min(frames - 1, f + 249), 250)) peak = std::max(peak, tl.cache().bytes());
+      peak = std::max(peak, tl.cache().bytes());
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    int evictedVisits = 0;
+    for (int f = 1; f < frames; f += frames / 20 + 1)
+      if (!tl.cached(f)) {
+        tl.goTo(f);
+        ++evictedVisits;
+        peak = std::max(peak, tl.cache().bytes());
+      }
+    const double jumpSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    state.counters["actors"] = actors;
+    state.counters["frames"] = frames;
+    state.counters["peak_cache_MB"] = static_cast<double>(peak) / (1 << 20);
+    state.counters["budget_MB"] = static_cast<double>(budget) / (1 << 20);
+    state.counters["blob_bytes"] = static_cast<double>(tl.stats().lastBlobBytes);
+    state.counters["checkpoint_interval"] = tl.cache().checkpointInterval();
+    state.counters["frames_cached"] = static_cast<double>(tl.cache().framesCached());
+    state.counters["evictions"] = static_cast<double>(tl.cache().evictions());
+    state.counters["evicted_jump_ms"] = evictedVisits ? 1000 * jumpSeconds / evictedVisits : 0.0;
+    if (peak > budget) state.SkipWithError("the cache went over its budget");
+  }
+}
+BENCHMARK(BM_LongCrowdUnderBudget)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+}  // namespace gp
