@@ -36,7 +36,8 @@ sx=$(( x0 + 8 )); sy=$(( (y0 + y1) / 2 ))  # the check box
 xdotool mousemove --window "$win" "$sx" "$sy"; sleep 0.3
 xdotool mousedown --window "$win" 1; sleep 0.2; xdotool mouseup --window "$win" 1; sleep 0.5
 wait_for "edit: set objects.can.avoid" || exit 1
-xdotool key --window "$win" ctrl+s
+# Held long enough to span a UI frame (ImGui 1.86 samples keys once per frame).
+xdotool keydown --window "$win" ctrl s; sleep 0.6; xdotool keyup --window "$win" s ctrl
 wait_for "edit: saved" || exit 1
 wait $pid
 DRIVE
