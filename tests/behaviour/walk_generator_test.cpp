@@ -81,9 +81,9 @@ std::shared_ptr<const WalkCycle> cycleOf(const walktest::WalkFile& wf) {
 
 // Along a straight line: steps alternate, the planted foot stays put, the speed is the clip's own,
 // the footfalls land where planned and the root does not jump when the planted foot changes.
-// 12_03 is left out of the root-jump check: its right foot twists about 14 degrees in the last
-// 10 ms of its stance (toe-off) and the body follows it (a 30 cm jump, 31 cm off the line; see
-// docs/walking.md).
+// 12_03 is left out of the root-jump and line checks: its cycle does not close (the right foot's
+// last and first samples differ by 5 cm sideways, 7 cm in height and 0.9 rad of yaw) and the body
+// follows the planted foot through it (a 21 cm jump, 16 cm off the line; see docs/walking.md).
 TEST(WalkGenerator, StraightLineOnEveryWalk) {
   int tested = 0;
   for (const auto& wf : kWalks) {

@@ -19,9 +19,14 @@ FootFrame footFrame(const std::vector<RigidTransform>& fk, int ankle, int toe, f
   FootFrame f;
   f.ankle = fk[static_cast<size_t>(ankle)].translation;
   f.toe = fk[static_cast<size_t>(toe)].translation;
-  // The sideways (x) axis of a foot at yaw y is (cos y, 0, -sin y).
-  const glm::vec3 side = fk[static_cast<size_t>(ankle)].rotation * glm::vec3(1, 0, 0);
-  f.yaw = std::hypot(side.x, side.z) > 1e-6f ? std::atan2(-side.z, side.x) : 0.0f;
+  // Two estimates of the heading, each weighted by how level its axis is: the forward (z) axis
+  // (degrades as the foot pitches at heel strike and toe-off) and the sideways (x) axis, whose
+  // (cos y, 0, -sin y) turned a quarter gives (sin y, cos y) (degrades as the foot rolls).
+  const glm::quat q = fk[static_cast<size_t>(ankle)].rotation;
+  const glm::vec3 fw = q * glm::vec3(0, 0, 1), sd = q * glm::vec3(1, 0, 0);
+  const glm::vec2 a{fw.x, fw.z}, b{-sd.z, sd.x};
+  const glm::vec2 h = a * glm::length(a) + b * glm::length(b);
+  f.yaw = glm::length(h) > 1e-9f ? yawOf(h) : 0.0f;
   f.sole = std::min(f.ankle.y - ankleRest, f.toe.y - toeRest);
   return f;
 }
