@@ -221,7 +221,11 @@ MeshPtr loadGltf(const std::string& path) {
       } else {
         for (size_t i = 0; i < vh.size(); ++i) idx.push_back(static_cast<uint32_t>(i));
       }
-      for (size_t i = 0; i + 2 < idx.size(); i += 3) m.add_face(vh[idx[i]], vh[idx[i + 1]], vh[idx[i + 2]]);
+      for (size_t i = 0; i + 2 < idx.size(); i += 3) {
+        // A triangle with a repeated corner is degenerate (OpenMesh asserts on it): left out.
+        if (idx[i] == idx[i + 1] || idx[i + 1] == idx[i + 2] || idx[i] == idx[i + 2]) continue;
+        m.add_face(vh[idx[i]], vh[idx[i + 1]], vh[idx[i + 2]]);
+      }
     }
   }
   return flatten(m, path);

@@ -87,6 +87,19 @@ TEST_F(LoaderRegression, GltfIndexThatDoesNotExist) {
   EXPECT_NE(m.find("mesh 'm': POSITION: accessor 7 does not exist"), std::string::npos) << m;
 }
 
+// A glTF triangle with a repeated corner tripped an assertion in OpenMesh's add_face; such
+// triangles are left out (here the only one, so the mesh has no triangles: an Error).
+TEST_F(LoaderRegression, GltfDegenerateTriangle) {
+  // Three positions, then the uint16 indices 0 0 1 (padded), base64: a data URI.
+  const std::string doc = R"({"asset": {"version": "2.0"},
+    "buffers": [{"byteLength": 44, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAEAAAA="}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0,0,0], "max": [1,1,0]},
+                  {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}]})";
+  EXPECT_NE(errorOf("degenerate.gltf", doc).find("no triangles"), std::string::npos);
+}
+
 // GLB indices at an odd byte offset were read through a misaligned uint16_t pointer (UBSan).
 TEST_F(LoaderRegression, GlbIndicesAtAnOddOffsetLoad) {
   const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
