@@ -94,14 +94,18 @@ TEST(MemoryBudget, DISABLED_ScrubbingUnderABudgetRestoresEveryFrameBitForBit) {
   // Reference: the same simulation with no budget to speak of (SIZE_MAX), every frame computed
   // once in order. (Two Simulation objects built from one scene in one process do not yet give
   // identical blobs - reported to the kernel's owner - so the reference is this one's first run.)
-  Simulation sim(scene, SimulationOptions{.cacheBudgetBytes = SIZE_MAX});
+  SimulationOptions opts;
+  opts.cacheBudgetBytes = SIZE_MAX;
+  Simulation sim(scene, opts);
   keyActorPaths(sim);
   std::vector<uint64_t> reference(kFrames);
   for (int f = 0; f < kFrames; ++f) {
     sim.timeline().goTo(f);
     // The cached blob is what captureState gives at this frame (checked on a few frames).
     reference[f] = fnv1a(sim.timeline().cache().get(f));
-    if (f % 500 == 0) ASSERT_EQ(fnv1a(sim.timeline().captureState()), reference[f]) << f;
+    if (f % 500 == 0) {
+      ASSERT_EQ(fnv1a(sim.timeline().captureState()), reference[f]) << f;
+    }
   }
   const size_t unbudgetedBytes = sim.timeline().cache().bytes();
   EXPECT_EQ(sim.timeline().cache().evictions(), 0u);

@@ -40,7 +40,9 @@ void BM_LongCrowdUnderBudget(benchmark::State& state) {
   const SceneDescription scene = crowd(actors, frames);
   for (auto _ : state) {
     state.PauseTiming();
-    Simulation sim(scene, SimulationOptions{.cacheBudgetBytes = budget});
+    SimulationOptions opts;
+    opts.cacheBudgetBytes = budget;
+    Simulation sim(scene, opts);
     // Keyed paths: each actor walks a square of its own size, a key every 5 s.
     for (size_t a = 0; a < sim.actors().size(); ++a) {
       PhysicalObject& body = sim.actors()[a]->body();

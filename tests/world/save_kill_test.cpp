@@ -126,8 +126,9 @@ TEST(SaveKill, KilledSavesLeaveTheOldOrTheNewSceneComplete) {
     if (!isOld && !isNew)
       FAIL() << "after kill " << kills << " (" << wait * 1000 << " ms in) the file is neither the old nor the new scene ("
              << onDisk.size() << " bytes)";
-    if ((isOld && sawOld == 0) || (isNew && sawNew == 0))
+    if ((isOld && sawOld == 0) || (isNew && sawNew == 0)) {
       EXPECT_EQ(gp::sceneToJson(gp::loadScene(file)), isOld ? oldJson : newJson);
+    }
     (isOld ? sawOld : sawNew) += 1;
   }
   EXPECT_NO_THROW(gp::loadScene(file));
