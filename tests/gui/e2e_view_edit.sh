@@ -22,7 +22,7 @@ cat > "$out/drive.sh" <<'DRIVE'
 # Runs inside xvfb-run: starts the viewer, waits for its layout lines, clicks through.
 set -u
 bin="$1"; out="$2"
-"$bin" view "$out/scene.json" --size 1024x640 --log-events --quit-after 30 --screenshot "$out/shot.png" > "$out/log.txt" 2>&1 &
+"$bin" view "$out/scene.json" --size 1024x640 --log-events --quit-after 18 --screenshot "$out/shot.png" > "$out/log.txt" 2>&1 &
 pid=$!
 wait_for() { for _ in $(seq 1 200); do grep -q "$1" "$out/log.txt" && return 0; sleep 0.1; done; echo "timeout waiting for $1"; return 1; }
 wait_for "layout: pick" || exit 1
