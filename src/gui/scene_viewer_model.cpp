@@ -124,8 +124,15 @@ bool SceneViewerModel::dragStart(int frame, const render::PickHit& hit) {
 void SceneViewerModel::dragTo(int frame, const glm::vec3& ground) {
   (void)frame;
   if (dragObject_.empty()) return;
+  // The object keeps its offset from the ground point first grabbed (the cursor is usually on its
+  // side or top, not on its foot), so it does not jump at the first move.
+  if (!dragMoved_) {
+    const PhysicalObject* o = doc_.sim().world().find(dragObject_);
+    dragOffset_ = o ? *o->position.ptr() - glm::vec3(ground.x, 0.0f, ground.z) : glm::vec3(0.0f);
+    dragOffset_.y = 0.0f;
+  }
   guarded([&] {
-    doc_.moveObject(dragObject_, dragFrame_, glm::vec3(ground.x, 0.0f, ground.z), /*mergeWithLast=*/dragMoved_);
+    doc_.moveObject(dragObject_, dragFrame_, glm::vec3(ground.x, 0.0f, ground.z) + dragOffset_, /*mergeWithLast=*/dragMoved_);
     dragMoved_ = true;
   });
 }

@@ -69,6 +69,7 @@ class SceneViewerModel : public ViewerModel {
   std::string dragObject_;
   int dragFrame_ = -1;
   bool dragMoved_ = false;
+  glm::vec3 dragOffset_{0.0f};  // m, object position minus the grabbed ground point
   std::string status_;        // last edit or error, shown in the status window
 };
 
