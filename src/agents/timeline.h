@@ -47,6 +47,7 @@ class Timeline final : public CommHost, public RandomSource {
   void removeAgent(Agent& agent);
   Agent* findAgent(std::string_view name) const;
   size_t agentCount() const { return agents_.size(); }
+  const std::vector<std::unique_ptr<Agent>>& agents() const { return agents_; }
 
   double fps() const { return fps_; }
   double dt() const { return 1.0 / fps_; }

@@ -33,14 +33,25 @@ inline constexpr bool is_glm_quat = std::is_same_v<T, glm::quat> || std::is_same
 template <class T>
 inline constexpr bool is_interpolable = std::is_floating_point_v<T> || is_glm_vec<T> || is_glm_quat<T>;
 
+// A type with its own save/load members is written by them even when it is trivially copyable:
+// that is how a struct with padding keeps indeterminate padding bytes out of the state blobs
+// (which must be bit-identical between runs).
+template <class T>
+concept HasOwnSave = requires(const T& t, T& u, StateWriter& w, StateReader& r) {
+  t.save(w);
+  u.load(r);
+};
+
 template <class T>
 void saveValue(StateWriter& w, const T& v) {
-  if constexpr (std::is_same_v<T, std::string>) {
+  if constexpr (HasOwnSave<T>) {
+    v.save(w);
+  } else if constexpr (std::is_same_v<T, std::string>) {
     w.pod<uint32_t>(static_cast<uint32_t>(v.size()));
     w.raw(v.data(), v.size());
   } else if constexpr (is_std_vector<T>::value) {
     w.pod<uint32_t>(static_cast<uint32_t>(v.size()));
-    if constexpr (std::is_trivially_copyable_v<typename T::value_type>) {
+    if constexpr (std::is_trivially_copyable_v<typename T::value_type> && !HasOwnSave<typename T::value_type>) {
       w.raw(v.data(), v.size() * sizeof(typename T::value_type));
     } else {
       for (const auto& e : v) saveValue(w, e);
@@ -54,12 +65,14 @@ void saveValue(StateWriter& w, const T& v) {
 
 template <class T>
 void loadValue(StateReader& r, T& v) {
-  if constexpr (std::is_same_v<T, std::string>) {
+  if constexpr (HasOwnSave<T>) {
+    v.load(r);
+  } else if constexpr (std::is_same_v<T, std::string>) {
     v.resize(r.pod<uint32_t>());
     r.raw(v.data(), v.size());
   } else if constexpr (is_std_vector<T>::value) {
     v.resize(r.pod<uint32_t>());
-    if constexpr (std::is_trivially_copyable_v<typename T::value_type>) {
+    if constexpr (std::is_trivially_copyable_v<typename T::value_type> && !HasOwnSave<typename T::value_type>) {
       r.raw(v.data(), v.size() * sizeof(typename T::value_type));
     } else {
       for (auto& e : v) loadValue(r, e);

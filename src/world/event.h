@@ -29,8 +29,26 @@ struct Event {
   int32_t actor = -1;    // object index of the actor's body, or -1
   int32_t object = -1;   // object index of what it concerns, or -1
   double value = NAN;    // a number the type defines (ttc in s for collision_predicted); NaN when none
-  bool operator==(const Event&) const = default;
+  bool operator==(const Event& o) const {
+    return type == o.type && reason == o.reason && actor == o.actor && object == o.object &&
+           (value == o.value || (std::isnan(value) && std::isnan(o.value)));
+  }
   bool finite() const { return true; }  // NaN here means "no value", never a computed NaN
+  // Field by field, so the struct's padding never reaches the state blobs.
+  void save(StateWriter& w) const {
+    w.pod(type);
+    w.pod(reason);
+    w.pod(actor);
+    w.pod(object);
+    w.pod(value);
+  }
+  void load(StateReader& r) {
+    r.pod(type);
+    r.pod(reason);
+    r.pod(actor);
+    r.pod(object);
+    r.pod(value);
+  }
 };
 
 // The frame's event list. Writers append; readers see what earlier agents appended this frame.

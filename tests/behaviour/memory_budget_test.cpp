@@ -83,12 +83,10 @@ uint64_t fnv1a(const std::vector<uint8_t>& bytes) {
   return h ^ bytes.size();
 }
 
-// DISABLED: it fails today. With two or more actors, a frame recomputed from a checkpoint differs
-// from the same frame computed the first time (e.g. frame 114 from checkpoint 96), so some actor
-// agent keeps state outside its snapshot; with no actors nothing is evicted to show it. Two
-// Simulation objects of one scene also give different blobs at frame 0. Reported to the kernel's
-// and the agents' owners; enable it when fixed (run it with --gtest_also_run_disabled_tests).
-TEST(MemoryBudget, DISABLED_ScrubbingUnderABudgetRestoresEveryFrameBitForBit) {
+// This test found that event structs' padding bytes reached the state blobs (so a recomputed
+// frame, or a second Simulation of the same scene, differed in bits); events are now saved field by
+// field.
+TEST(MemoryBudget, ScrubbingUnderABudgetRestoresEveryFrameBitForBit) {
   const SceneDescription scene = crowdScene();
 
   // Reference: the same simulation with no budget to speak of (SIZE_MAX), every frame computed

@@ -239,3 +239,39 @@ TEST(CommErrors, FrameBeyondTheSceneIsAnErrorAndKeepsTheCache) {
 
 }  // namespace
 }  // namespace gp
+
+namespace gp {
+namespace {
+// A struct with padding must not carry indeterminate padding into the state blobs.
+struct Padded {
+  uint8_t a = 0;
+  double b = 0;
+  bool operator==(const Padded&) const = default;
+  void save(StateWriter& w) const {
+    w.pod(a);
+    w.pod(b);
+  }
+  void load(StateReader& r) {
+    r.pod(a);
+    r.pod(b);
+  }
+};
+TEST(CommState, TypesWithTheirOwnSaveAreWrittenFieldByField) {
+  std::vector<Padded> v(2);
+  std::memset(static_cast<void*>(v.data()), 0xab, sizeof(Padded) * 2);  // garbage in the padding
+  v[0].a = 1;
+  v[0].b = 2;
+  v[1].a = 3;
+  v[1].b = 4;
+  std::vector<uint8_t> blob;
+  StateWriter w(blob);
+  saveValue(w, v);
+  EXPECT_EQ(blob.size(), 4u + 2 * 9u);  // count + two (1 + 8) records: no padding written
+  for (uint8_t byte : blob) EXPECT_NE(byte, 0xab);
+  std::vector<Padded> back;
+  StateReader r(blob.data(), blob.size());
+  loadValue(r, back);
+  EXPECT_EQ(back, (std::vector<Padded>{{1, 2}, {3, 4}}));
+}
+}  // namespace
+}  // namespace gp
