@@ -24,7 +24,10 @@ if [[ "${GEPPETTO_SKIP_SANITIZE:-0}" != 1 ]]; then
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tests/sanitizer/ubsan.supp"
-  (cd build/sanitize && ctest -j"$jobs" --output-on-failure --timeout 900 -E bench_smoke)
+  # The end-to-end GUI tests (e2e_*) run the real viewer through X11, GLX and Mesa, whose
+  # dlopen'ed driver modules leave allocations LeakSanitizer can only attribute to "<unknown module>"
+  # (so no suppression can name them); they run in the Release pass above instead.
+  (cd build/sanitize && ctest -j"$jobs" --output-on-failure --timeout 900 -E 'bench_smoke|^e2e_')
 
   echo "== fuzz (libFuzzer, ${GEPPETTO_FUZZ_SECONDS:-7} s per loader)"
   # New inputs go to a fresh scratch folder in the build tree (listed first); the seed corpus in
