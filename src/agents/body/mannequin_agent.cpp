@@ -172,6 +172,8 @@ void MannequinAgent::bindGaze() {
   shoulderYaw_ = findComm<double>(g, "shoulder_yaw");
   eyesOnTarget_ = findComm<bool>(g, "eyes_on_target");
   fixation_ = findComm<glm::vec3>(g, "fixation");
+  const CommBundle* m = actor_.bundle().findChild("motion");
+  for (size_t i = 0; i < kPoseLayerNames.size(); ++i) layers_[i] = findComm<PoseLayer>(m, kPoseLayerNames[i]);
 }
 
 void MannequinAgent::reset() { bindGaze(); }
@@ -188,7 +190,9 @@ void MannequinAgent::basePose(double t, Pose& out) const {
 
 void MannequinAgent::advanceFrame(const FrameContext& ctx) {
   basePose(ctx.time, work_);
-  const RigidTransform root = rootTransform();
+  RigidTransform root = rootTransform();
+  for (const Comm<PoseLayer>* l : layers_)
+    if (l && l->hasValue()) blendPoseLayer(skeleton_, *l->ptr(), work_, root);
   bool clamped = false;
   const bool haveGaze = headYaw_ && headYaw_->hasValue();
   if (haveGaze) {

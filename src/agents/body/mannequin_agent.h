@@ -6,6 +6,8 @@
 //     what was there (standing or the previous clip); one at time 0 starts fully.
 //  2. The root is placed from the actor's body object: its position is the point on the ground,
 //     its orientation the heading; the global root transform puts the hips hipHeight above it.
+//     Then the pose layers other agents publish (pose_layer.h: `motion.walk`, then
+//     `motion.action`) are blended in by their weights, root included.
 //  3. When the attention manager's comms exist (actors.<id>.gaze, docs CONTRACT): the torso turns
 //     by shoulder_yaw, the neck and head by the rest of head_yaw and by head_pitch (shared 40/60
 //     and clamped to the neck and head limits), composed on the clip; the eyes fixate `fixation`
@@ -27,6 +29,7 @@
 #include <vector>
 
 #include "agents/agent.h"
+#include "agents/body/pose_layer.h"
 #include "agents/scene/actor.h"
 #include "mannequin/body_pose.h"
 #include "mannequin/motion_clip.h"
@@ -100,6 +103,8 @@ class MannequinAgent final : public Agent {
   const Comm<double>*headYaw_ = nullptr, *headPitch_ = nullptr, *shoulderYaw_ = nullptr;
   const Comm<bool>* eyesOnTarget_ = nullptr;
   const Comm<glm::vec3>* fixation_ = nullptr;
+  // Pose layers other agents publish (pose_layer.h), in kPoseLayerNames order; null when absent.
+  std::array<const Comm<PoseLayer>*, kPoseLayerNames.size()> layers_{};
   Pose work_;                          // scratch, not state
   std::vector<RigidTransform> joints_;  // scratch, not state
 };
