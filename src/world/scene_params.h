@@ -52,7 +52,7 @@ inline constexpr ParamSpec kAttentionParams[] = {
     {"shoulder_threshold_pitch", ParamKind::Number, "deg", 0, 90, 30, {}, "vertical angle beyond which the shoulders turn"},
     {"keep_head_still", ParamKind::Flag, "", 0, 1, 0, {}, "the head may not turn: only the eyes move; targets out of their range are rejected"},
     {"keep_shoulders_still", ParamKind::Flag, "", 0, 1, 0, {}, "the shoulders may not turn"},
-    {"move_eyes_probability", ParamKind::Number, "1", 0, 1, 0.5, {}, "probability of moving the eyes (rather than the head) when a request does not say"},
+    {"move_eyes_probability", ParamKind::Number, "1", 0, 1, 1.0, {}, "probability of moving the eyes with an attention shift when a request does not say; 4.4.4: normally 1, since a shift the viewer cannot see is of little use"},
     {"default_direction", ParamKind::Direction, "1", -1, 1, 0, {0, 0, 1}, "the forward direction of undirected attention, relative to the body (+z forward)"},
     {"perception_radius", ParamKind::Number, "m", 0.1, 1000, 30, {}, "objects farther than this are not seen by peripheral vision"},
     {"immediate_ttc", ParamKind::Number, "s", 0, 60, 1.5, {}, "peripheral capture with 0 < TTC below this makes an immediate request"},
