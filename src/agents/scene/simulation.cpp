@@ -5,6 +5,7 @@
 
 #include "agents/attention/attention_manager.h"
 #include "agents/body/mannequin_agent.h"
+#include "agents/navigation/navigation_agent.h"
 #include "agents/scene/bump_detector.h"
 #include "world/mesh.h"
 
@@ -109,6 +110,8 @@ Simulation::Simulation(const SceneDescription& scene, const SimulationOptions& o
     (void)d;
     // [attention] perception + attention agents for `a`
     addAttentionAgents(*timeline_, a, *world_, *events_, d);
+    // [navigation] the walk generator and the reactive walking agents for `a` (before the mannequin)
+    addNavigationAgent(*timeline_, a, *world_, *events_, scene, d);
     // [mannequin] the mannequin agent for `a`
     addMannequinAgent(*timeline_, a, scene, d);
     timeline_->add<BumpDetector>(a, *world_, *events_);
@@ -193,6 +196,27 @@ void addGazeAndBody(nlohmann::json& j, const Actor& a, const World& w) {
   if (auto* planted = commValue<std::string>(body, "planted"); planted && !planted->empty()) j["planted"] = *planted;
 }
 
+// The navigation agent's comms (actors.<id>.walk, docs/dump-format.md "walk"); absent without it.
+void addWalk(nlohmann::json& j, const Actor& a, const World& w) {
+  using nlohmann::json;
+  const CommBundle* b = a.bundle().findChild("walk");
+  const bool* walking = commValue<bool>(b, "walking");
+  if (!walking) return;
+  json k;
+  k["walking"] = *walking;
+  if (auto* v = commValue<bool>(b, "arrived")) k["arrived"] = *v;
+  if (auto* v = commValue<int>(b, "planted")) k["planted"] = *v == 0 ? "left" : "right";
+  if (auto* v = commValue<glm::vec3>(b, "destination")) k["destination"] = vec(*v);
+  auto objectId = [&](const char* name) -> json {
+    const int* v = commValue<int>(b, name);
+    if (!v || *v < 0 || static_cast<size_t>(*v) >= w.size()) return nullptr;
+    return w.object(static_cast<uint32_t>(*v)).id();
+  };
+  k["stopped_for"] = objectId("stopped_for");
+  k["speeding_for"] = objectId("speeding_for");
+  j["walk"] = k;
+}
+
 }  // namespace
 
 nlohmann::json Simulation::frameRecord() const {
@@ -209,6 +233,7 @@ nlohmann::json Simulation::frameRecord() const {
     j["speed"] = std::round(static_cast<double>(glm::length(*a->body().velocity.ptr())) * 1e6) / 1e6;
     j["state"] = *a->state.ptr();
     addGazeAndBody(j, *a, *world_);
+    addWalk(j, *a, *world_);
     actors[a->id()] = j;
   }
   rec["actors"] = actors;

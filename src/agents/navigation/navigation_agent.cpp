@@ -1,0 +1,695 @@
+#include "agents/navigation/navigation_agent.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agents/attention/attention_manager.h"
+#include "agents/navigation/obstacle_avoidance.h"
+#include "agents/navigation/shared_walk_cycle.h"
+#include "agents/timeline.h"
+#include "comms/error.h"
+#include "world/scene_params.h"
+#include "world/vision/collision_detector.h"
+#include "world/vision/periphery.h"
+
+namespace gp {
+
+namespace {
+
+constexpr float kMinFixation = 0.2f;     // s: a fixation shorter than this is not judged
+constexpr float kVirtualFixation = 0.3f; // s: the bearing interval when attention gating is off
+constexpr float kFadeOut = 0.3f;         // s: the walk layer fades out after arriving
+constexpr float kFadeIn = 0.2f;          // s: and in when walking starts
+constexpr float kTurnRate = glm::radians(120.0f);  // rad/s, turning on the spot to face the end heading
+constexpr float kCorridorMargin = 0.3f;  // m: the path corridor's margin beyond body and obstacle
+constexpr float kMissMargin = 0.1f;      // m: an imminent miss closer than body + half-width + this is a collision
+// A predicted miss closer than body + half-width + this fraction of walk_around_clearance is a
+// collision: the actor wants the room it would leave walking round (its personal space).
+constexpr float kPersonalSpace = 0.9f;
+constexpr float kPathLookahead = 12.0f;  // m: path vision looks this far ahead at most
+constexpr double kMonitorInterval = 0.8; // s: between the looks at an obstacle passed on
+constexpr double kMonitorMinDistance = 0.5;  // m: the looks end as the obstacle is passed
+
+glm::vec2 xz(glm::vec3 v) { return {v.x, v.z}; }
+glm::vec2 leftOf(glm::vec2 f) { return {f.y, -f.x}; }
+glm::quat yawQuat(float rad) { return glm::angleAxis(rad, glm::vec3(0, 1, 0)); }
+float yawOfQuat(const glm::quat& q) {
+  const glm::vec3 f = q * glm::vec3(0, 0, 1);
+  return std::atan2(f.x, f.z);
+}
+
+template <class T>
+const Comm<T>* findComm(const CommBundle* b, const char* name) {
+  if (!b) return nullptr;
+  CommBase* c = b->find(name);
+  return c && c->type() == typeid(T) ? static_cast<const Comm<T>*>(c) : nullptr;
+}
+
+double num(const CommBase* c) {
+  if (c->type() == typeid(double)) return *static_cast<const Comm<double>*>(c)->ptr();
+  if (c->type() == typeid(int)) return *static_cast<const Comm<int>*>(c)->ptr();
+  if (c->type() == typeid(bool)) return *static_cast<const Comm<bool>*>(c)->ptr() ? 1.0 : 0.0;
+  return 0.0;
+}
+
+Footprint objectFootprint(const PhysicalObject& o) {
+  return gp::footprintOf(*o.position.ptr(), glm::normalize(*o.orientation.ptr()), *o.bboxMin.ptr(), *o.bboxMax.ptr());
+}
+
+vision::OrientedBox boxAt(glm::vec3 position, const glm::quat& q, const PhysicalObject& o) {
+  const glm::vec3 lo = *o.bboxMin.ptr(), hi = *o.bboxMax.ptr();
+  const glm::vec3 h = glm::max(0.5f * (hi - lo), glm::vec3(1e-3f));
+  // The box's bottom centre in the world (the mesh's box need not be centred on the position).
+  const glm::vec3 c = position + q * glm::vec3(0.5f * (lo.x + hi.x), lo.y, 0.5f * (lo.z + hi.z));
+  return vision::OrientedBox{c, glm::normalize(q), h};
+}
+
+bool obstacle(const PhysicalObject& o) { return *o.avoid.ptr() || *o.person.ptr(); }
+
+}  // namespace
+
+NavigationAgent::NavigationAgent(Actor& actor, World& world, EventLog& log, const SceneDescription& scene,
+                                 const ActorDesc& desc)
+    : Agent("navigation." + actor.id()),
+      actor_(actor),
+      world_(world),
+      log_(log),
+      cycle_([&] {
+        try {
+          return loadWalkCycleShared(resolveAssetPath(scene, desc.walk));
+        } catch (const Error& e) {
+          throw Error("actor '" + actor.id() + "': walk: " + e.what());
+        }
+      }()),
+      groundY_(desc.position.y),
+      attention_(RequestChannel::of(actor.bundle().child("requests"))),
+      request_(actor.bundle().child("walk").addContinuous<WalkRequest>("request", WalkRequest{},
+                                                                     {"walk to a floor point (transient: every write is one request)"})),
+      walkingComm_(actor.bundle().child("walk").addContinuous<bool>("walking", false, {"the actor is walking"})),
+      arrivedComm_(actor.bundle().child("walk").addContinuous<bool>("arrived", false,
+                                                                   {"the actor has stopped at the end of its path"})),
+      plantedComm_(actor.bundle().child("walk").addContinuous<int>("planted", 0, {"the planted foot: 0 left, 1 right", 0, 1})),
+      stoppedForComm_(actor.bundle().child("walk").addContinuous<int>("stopped_for", -1,
+                                                                     {"object index the actor has stopped for, or -1"})),
+      speedingForComm_(actor.bundle().child("walk").addContinuous<int>("speeding_for", -1,
+                                                                      {"object index the actor speeds up to pass in front of, or -1"})),
+      destinationComm_(actor.bundle().child("walk").addContinuous<glm::vec3>("destination", desc.position,
+                                                                            {"the next point the actor walks to, world [m]"})),
+      layer_(actor.bundle().child("motion").addContinuous<PoseLayer>("walk", PoseLayer{}, {"the walk generator's pose layer"})),
+      immediateTtc_(&actor.attention().get<double>("immediate_ttc")),
+      radius_(&actor.attention().get<double>("perception_radius")),
+      walker_(cycle_) {
+  request_.setTransient(true);
+  request_.subscribe(*this);
+  for (const ParamSpec& p : kWalkingParams) walkingParams_.push_back(&actor.walking().comm(p.name));
+  for (const glm::vec3& d : desc.destinations) sceneRoute_.push_back(xz(d));
+  reset();
+}
+
+NavigationAgent::Params NavigationAgent::params() const {
+  auto get = [&](const char* name) {
+    for (size_t i = 0; i < std::size(kWalkingParams); ++i)
+      if (std::string_view(kWalkingParams[i].name) == name) return num(walkingParams_[i]);
+    return 0.0;
+  };
+  Params p;
+  p.speedModifier = get("speed_modifier");
+  p.safeTtc = get("safe_ttc");
+  p.stopTtc = std::min(get("stop_ttc"), p.safeTtc);
+  p.imminentTtc = get("imminent_ttc");
+  p.speedUpModifier = get("speed_up_modifier");
+  p.speedUpExtent = get("speed_up_extent");
+  p.clearance = get("walk_around_clearance");
+  p.angleTol = get("collision_angle_tolerance");
+  p.rightBias = get("right_bias");
+  p.maxSpeed = get("max_speed");
+  p.gating = get("attention_gating") != 0;
+  p.immediateTtc = *immediateTtc_->ptr();
+  p.radius = *radius_->ptr();
+  return p;
+}
+
+PlanarFrame NavigationAgent::keyedStart() const {
+  const glm::vec3 p = actor_.body().position.keyedAt(0).value_or(glm::vec3(0.0f));
+  const glm::quat q = actor_.body().orientation.keyedAt(0).value_or(glm::quat(1, 0, 0, 0));
+  return PlanarFrame{xz(p), yawOfQuat(q)};
+}
+
+void NavigationAgent::reset() {
+  const CommBundle* g = actor_.bundle().findChild("gaze");
+  focusKind_ = findComm<int>(g, "focus_kind");
+  focusObject_ = findComm<int>(g, "focus_object");
+  aware_ = findComm<std::vector<int32_t>>(g, "aware");
+  walker_.start(keyedStart());
+  owners_.clear();
+  for (const glm::vec2& d : sceneRoute_) {
+    walker_.addDestination(d);
+    owners_.push_back(-1);
+  }
+  savedRoute_.clear();
+  savedOwners_.clear();
+  requests_.clear();
+  threats_.clear();
+  inPath_.clear();
+  fix_ = Fixation{};
+  layerWeight_ = 0;
+  faceYaw_ = 0;
+  active_ = face_ = arrived_ = wasWalking_ = 0;
+  stoppedFor_ = speedingFor_ = -1;
+  stateText_.clear();
+}
+
+void NavigationAgent::paramChanged(CommBase& c) {
+  if (&c == &request_ && request_.hasValue() && request_.ptr()->finite()) requests_.push_back(*request_.ptr());
+}
+
+void NavigationAgent::activate() {
+  if (active_) return;
+  actor_.body().position.hold(index());
+  actor_.body().orientation.hold(index());
+  actor_.state.hold(index());
+  active_ = 1;
+}
+
+void NavigationAgent::syncRoute() {
+  // The walker drops destinations from the front as it passes them (all of them at the curve's end).
+  const size_t n = walker_.destinations().size();
+  if (owners_.size() > n) owners_.erase(owners_.begin(), owners_.begin() + static_cast<long>(owners_.size() - n));
+}
+
+void NavigationAgent::setRoute(const std::vector<glm::vec2>& pts, const std::vector<int32_t>& owners) {
+  while (!walker_.destinations().empty()) walker_.removeDestination(static_cast<int>(walker_.destinations().size()) - 1);
+  for (const glm::vec2& p : pts) walker_.addDestination(p);
+  owners_ = owners;
+}
+
+void NavigationAgent::clearDetours(int32_t object) {
+  std::vector<glm::vec2> pts;
+  std::vector<int32_t> own;
+  const auto& d = walker_.destinations();
+  for (size_t i = 0; i < d.size(); ++i)
+    if (owners_[i] != object) {
+      pts.push_back(d[i]);
+      own.push_back(owners_[i]);
+    }
+  if (pts.size() != d.size()) setRoute(pts, own);
+}
+
+void NavigationAgent::applyRequest(const WalkRequest& r, const FrameContext&) {
+  if (!active_) walker_.start(PlanarFrame{xz(*actor_.body().position.ptr()), yawOfQuat(*actor_.body().orientation.ptr())});
+  const PlanarFrame body = walker_.body();
+  const glm::vec2 goal = xz(r.position);
+  std::vector<glm::vec2> pts;
+  std::vector<int32_t> own;
+  face_ = r.faceAtEnd != 0;
+  faceYaw_ = glm::radians(r.yawDeg);
+  if (face_) {
+    // An approach point one step before the goal along the final heading, so the actor arrives
+    // roughly facing it (the rest is turned on the spot) - only when the goal is far enough.
+    const glm::vec2 fwd = rotateYaw({0, 1}, faceYaw_);
+    const float sl = std::max(0.3f, cycle_->stepLength());
+    const glm::vec2 pre = goal - 2.0f * sl * fwd;
+    if (glm::length(pre - body.p) > 2.0f * sl && glm::dot(pre - body.p, goal - body.p) > 0) {
+      pts.push_back(pre);
+      own.push_back(-1);
+    }
+  }
+  pts.push_back(goal);
+  own.push_back(-1);
+  // A new path: what was being avoided on the old one no longer applies.
+  for (const Threat& t : threats_) sendRequest(AttentionRequest::Purge, t.object, false);
+  threats_.clear();
+  savedRoute_.clear();
+  savedOwners_.clear();
+  stoppedFor_ = speedingFor_ = -1;
+  setRoute(pts, own);
+  arrived_ = 0;
+  activate();
+}
+
+glm::vec2 NavigationAgent::heading() const { return rotateYaw({0, 1}, walker_.body().yaw); }
+
+float NavigationAgent::walkSpeed() const {
+  if (!walker_.walking()) return 0.0f;
+  const WalkTransforms& t = walker_.transforms();
+  return cycle_->speed() * t.speedModifier * t.extentLength;
+}
+
+void NavigationAgent::event(EventType type, int32_t object, double value) {
+  log_.add(Event{type, EventReason::None, static_cast<int32_t>(actor_.body().index()), object, value});
+}
+
+void NavigationAgent::sendRequest(AttentionRequest::Kind kind, int32_t object, bool glance) {
+  AttentionRequest r;
+  r.kind = kind;
+  r.target = AttentionRequest::Object;
+  r.object = object;
+  r.requester = key();
+  r.id = static_cast<uint32_t>(object);
+  if (kind == AttentionRequest::Monitor) {
+    r.interval = kMonitorInterval;
+    r.hasMinDistance = true;
+    r.minDistance = kMonitorMinDistance;
+  }
+  if (kind == AttentionRequest::Immediate) {
+    r.glance = glance ? 1 : 0;
+    r.hasMinDistance = true;
+    r.minDistance = 0.0;
+  }
+  attention_.in.set(r);
+}
+
+NavigationAgent::Threat* NavigationAgent::findThreat(int32_t object) {
+  for (Threat& t : threats_)
+    if (t.object == object) return &t;
+  return nullptr;
+}
+
+// Path vision: obstacles entering the corridor ahead are sent to attention, once per entry.
+void NavigationAgent::pathVision(const Params& p, const FrameContext&) {
+  std::vector<int32_t> now;
+  if (walker_.walking()) {
+    const PlanarFrame b = walker_.body();
+    const glm::vec2 fwd = heading(), left = leftOf(fwd);
+    const glm::vec3 eye = eyePosition(actor_);
+    const float reach = std::min(static_cast<float>(p.radius), kPathLookahead);
+    const uint32_t self = actor_.body().index();
+    const float speed = walkSpeed();
+    world_.inCone(glm::vec3(b.p.x, 0, b.p.y), glm::vec3(fwd.x, 0, fwd.y), 90.0f, reach, [&](const PhysicalObject& o) {
+      if (o.index() == self || !obstacle(o)) return;
+      const Footprint fp = objectFootprint(o);
+      const glm::vec2 r = fp.centre - b.p;
+      const float along = glm::dot(r, fwd) - fp.halfWidthAlong(fwd);
+      if (along <= 0 || along > reach) return;
+      if (std::fabs(glm::dot(r, left)) > fp.halfWidthAlong(left) + kBodyRadius + kCorridorMargin) return;
+      if (!vision::inPeripheralVision(eye, gazeDirection(actor_), o.centre())) return;
+      now.push_back(static_cast<int32_t>(o.index()));
+      if (std::binary_search(inPath_.begin(), inPath_.end(), static_cast<int32_t>(o.index()))) return;
+      const float closing = speed - glm::dot(xz(*o.velocity.ptr()), fwd);
+      const float ttc = closing > 1e-3f ? along / closing : 1e30f;
+      sendRequest(ttc < p.immediateTtc ? AttentionRequest::Immediate : AttentionRequest::Monitor, static_cast<int32_t>(o.index()),
+                  true);
+      sendRequest(AttentionRequest::Aware, static_cast<int32_t>(o.index()), false);
+    });
+  }
+  std::sort(now.begin(), now.end());
+  inPath_ = std::move(now);
+}
+
+void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx) {
+  const float now = static_cast<float>(ctx.time);
+  const glm::vec2 fwd = heading();
+  const float speed = walkSpeed();
+  const glm::vec3 eye = eyePosition(actor_);
+  const glm::vec3 vel(fwd.x * speed, 0, fwd.y * speed);
+  const float headingDeg = glm::degrees(std::atan2(fwd.x, fwd.y));
+  const uint32_t self = actor_.body().index();
+  vision::CollisionParams cp;
+  cp.sameAngleDeg = static_cast<float>(p.angleTol);
+  const float personal = std::max(kMissMargin, kPersonalSpace * static_cast<float>(p.clearance));
+
+  // Judges object o between a start state and now; reports a confirmed collision.
+  auto judge = [&](const PhysicalObject& o, const vision::ViewerState& start, glm::vec3 objStart, const glm::quat& oriStart) {
+    const vision::ViewerState end{eye, headingDeg, vel};
+    const glm::vec3 ov = *o.velocity.ptr();
+    const vision::CollisionJudgement j =
+        vision::judgeCollision(start, end, boxAt(objStart, oriStart, o), boxAt(*o.position.ptr(), *o.orientation.ptr(), o), ov, cp);
+    if (!j.collision()) return;
+    const float ttc = j.ttc.seconds.value_or(-1.0f);
+    if (j.verdict != vision::CollisionVerdict::InContact && !(ttc > 0)) return;
+    const Footprint fp = objectFootprint(o);
+    const glm::vec2 r = fp.centre - xz(eye), v = xz(ov) - xz(vel);
+    const float vl = glm::length(v);
+    const glm::vec2 across = vl > 1e-4f ? leftOf(v / vl) : leftOf(fwd);
+    const Approach a = closestApproach(r, v);
+    if (a.distance > kBodyRadius + fp.halfWidthAlong(across) + personal) return;
+    passOn(static_cast<int32_t>(o.index()), std::max(ttc, 0.0f), false, p, ctx);
+  };
+
+  if (p.gating) {
+    const int32_t focus =
+        focusKind_ && focusObject_ && focusKind_->hasValue() && *focusKind_->ptr() == 1 ? *focusObject_->ptr() : -1;
+    if (focus < 0 || static_cast<size_t>(focus) >= world_.size() || static_cast<uint32_t>(focus) == self ||
+        !obstacle(world_.object(static_cast<uint32_t>(focus)))) {
+      fix_.object = -1;
+      return;
+    }
+    const PhysicalObject& o = world_.object(static_cast<uint32_t>(focus));
+    if (fix_.object != focus) {
+      fix_ = Fixation{now, headingDeg, eye, vel, *o.position.ptr(), *o.velocity.ptr(), glm::normalize(*o.orientation.ptr()), focus};
+      return;
+    }
+    if (!walker_.walking() || now - fix_.start < kMinFixation) return;
+    judge(o, vision::ViewerState{fix_.eye, fix_.headingDeg, fix_.velocity}, fix_.objPosition, fix_.objOrientation);
+    return;
+  }
+  // Gating off: every obstacle nearby, every frame, over a virtual fixation extrapolated back.
+  if (!walker_.walking()) return;
+  scratch_.clear();
+  world_.within(eye, static_cast<float>(std::min(p.radius, 30.0)), [&](const PhysicalObject& o) {
+    if (o.index() != self && obstacle(o)) scratch_.push_back(o.index());
+  });
+  std::sort(scratch_.begin(), scratch_.end());
+  for (uint32_t i : scratch_) {
+    const PhysicalObject& o = world_.object(i);
+    const glm::vec3 ov = *o.velocity.ptr();
+    judge(o, vision::ViewerState{eye - vel * kVirtualFixation, headingDeg, vel}, *o.position.ptr() - ov * kVirtualFixation,
+          *o.orientation.ptr());
+  }
+}
+
+void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
+  if (!walker_.walking()) return;
+  const PlanarFrame b = walker_.body();
+  const glm::vec2 fwd = heading(), left = leftOf(fwd);
+  const float speed = walkSpeed();
+  const uint32_t self = actor_.body().index();
+  auto test = [&](const PhysicalObject& o) {
+    if (o.index() == self || !obstacle(o)) return;
+    if (findThreat(static_cast<int32_t>(o.index()))) return;
+    const Footprint fp = objectFootprint(o);
+    const glm::vec2 r = fp.centre - b.p;
+    const glm::vec2 v = xz(*o.velocity.ptr()) - fwd * speed;
+    const Approach a = closestApproach(r, v);
+    if (glm::dot(r, fwd) <= 0 || a.time <= 0 || a.time > p.imminentTtc) return;
+    const float vl = glm::length(v);
+    const glm::vec2 across = vl > 1e-4f ? leftOf(v / vl) : left;
+    if (a.distance > kBodyRadius + fp.halfWidthAlong(across) + kMissMargin) return;
+    event(EventType::ImminentInPath, static_cast<int32_t>(o.index()), a.time);
+    passOn(static_cast<int32_t>(o.index()), a.time, true, p, ctx);
+  };
+  if (p.gating) {
+    if (!aware_ || !aware_->hasValue()) return;
+    for (int32_t i : *aware_->ptr())
+      if (i >= 0 && static_cast<size_t>(i) < world_.size()) test(world_.object(static_cast<uint32_t>(i)));
+  } else {
+    scratch_.clear();
+    world_.within(glm::vec3(b.p.x, 0, b.p.y), std::max(1.0f, speed * static_cast<float>(p.imminentTtc) + 3.0f),
+                  [&](const PhysicalObject& o) { scratch_.push_back(o.index()); });
+    std::sort(scratch_.begin(), scratch_.end());
+    for (uint32_t i : scratch_) test(world_.object(i));
+  }
+}
+
+void NavigationAgent::passOn(int32_t object, float ttc, bool imminent, const Params& p, const FrameContext& ctx) {
+  Threat* t = findThreat(object);
+  if (!t) {
+    if (!imminent) event(EventType::CollisionPredicted, object, ttc);
+    Threat n;
+    n.object = object;
+    n.since = static_cast<float>(ctx.time);
+    n.imminent = imminent ? 1 : 0;
+    threats_.push_back(n);
+    t = &threats_.back();
+    sendRequest(AttentionRequest::Monitor, object, false);  // 6.4.3: keep an eye on it while passing
+  }
+  t->ttc = ttc;
+  const PhysicalObject& o = world_.object(static_cast<uint32_t>(object));
+  const glm::vec2 r = objectFootprint(o).centre - walker_.body().p;
+  t->kind = classifyCollision(heading(), r, xz(*o.velocity.ptr())) == CollisionKind::Frontal ? 0 : 1;
+  decide(*t, p, ctx);
+}
+
+void NavigationAgent::walkAround(Threat& t, const Params& p) {
+  const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
+  const PlanarFrame b = walker_.body();
+  const glm::vec2 fwd = heading();
+  Footprint fp = objectFootprint(o);
+  const glm::vec2 ov = xz(*o.velocity.ptr());
+  // Where the two meet: the obstacle's footprint moved on to the time of closest approach.
+  const Approach a = closestApproach(fp.centre - b.p, ov - fwd * walkSpeed());
+  fp.centre += ov * std::min(a.time, 10.0f);
+  if (t.side == 0) {
+    RandomStream rng = random("side");
+    t.side = chooseSide(fwd, fp.centre - b.p, ov, static_cast<float>(p.rightBias), rng.uniform());
+  }
+  const Detour d = detourPoints(b.p, fwd, fp, t.side, kBodyRadius, static_cast<float>(p.clearance));
+  // The new points replace this obstacle's old ones, ahead of the rest of the route.
+  std::vector<glm::vec2> pts;
+  std::vector<int32_t> own;
+  const float sl = std::max(0.3f, cycle_->stepLength());
+  for (int i = 0; i < d.count; ++i)
+    if (glm::dot(d.points[static_cast<size_t>(i)] - b.p, fwd) > 0.5f * sl) {
+      pts.push_back(d.points[static_cast<size_t>(i)]);
+      own.push_back(t.object);
+    }
+  const auto& cur = walker_.destinations();
+  for (size_t i = 0; i < cur.size(); ++i)
+    if (owners_[i] != t.object) {
+      pts.push_back(cur[i]);
+      own.push_back(owners_[i]);
+    }
+  if (pts.empty()) return;
+  setRoute(pts, own);
+  t.action = 1;
+  if (!(t.announced & 1)) {
+    t.announced |= 1;
+    event(EventType::WalkAround, t.object);
+  }
+}
+
+void NavigationAgent::stopFor(Threat& t) {
+  t.action = 3;
+  if (!(t.announced & 4)) {
+    t.announced |= 4;
+    event(EventType::StopFor, t.object);
+    sendRequest(AttentionRequest::Immediate, t.object, false);  // watch it go by (Figure 6.14)
+  }
+  if (stoppedFor_ >= 0) return;
+  stoppedFor_ = t.object;
+  savedRoute_ = walker_.destinations();
+  savedOwners_ = owners_;
+  setRoute({}, {});  // the walker stops at its next footfall
+}
+
+void NavigationAgent::resumeWalk() {
+  if (stoppedFor_ < 0) return;
+  const int32_t o = stoppedFor_;
+  stoppedFor_ = -1;
+  setRoute(savedRoute_, savedOwners_);
+  savedRoute_.clear();
+  savedOwners_.clear();
+  event(EventType::Resume, o);
+}
+
+void NavigationAgent::decide(Threat& t, const Params& p, const FrameContext&) {
+  const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
+  const bool moving = glm::length(xz(*o.velocity.ptr())) >= kStillSpeed;
+  if (t.kind == 0) {
+    // Frontal. A moving obstacle met within a step is too close to get round: stop for it.
+    const float stepTime = cycle_->period() * 0.5f;
+    if (moving && t.ttc < stepTime) {
+      stopFor(t);
+      return;
+    }
+    if (t.action == 3) return;
+    // (Step over, 6.4, would be tried here first for a low obstacle: step_over.h.)
+    walkAround(t, p);
+    return;
+  }
+  // Side-on.
+  if (t.action == 2 || t.action == 3) return;  // committed
+  if (t.ttc > p.safeTtc) {
+    t.action = 2;
+    speedingFor_ = t.object;
+    if (!(t.announced & 2)) {
+      t.announced |= 2;
+      event(EventType::SpeedUpFor, t.object);
+    }
+  } else if (t.ttc < p.stopTtc || t.imminent) {
+    stopFor(t);
+  }
+}
+
+bool NavigationAgent::passed(const Threat& t, const Params&) const {
+  const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
+  const PlanarFrame b = walker_.body();
+  const glm::vec2 fwd = heading(), left = leftOf(fwd);
+  const Footprint fp = objectFootprint(o);
+  const glm::vec2 r = fp.centre - b.p;
+  const float along = glm::dot(r, fwd);
+  if (along + fp.halfWidthAlong(fwd) < -kBodyRadius) return true;  // behind the actor
+  const glm::vec2 v = xz(*o.velocity.ptr()) - fwd * walkSpeed();
+  const bool receding = glm::dot(r, v) > 0;
+  const bool clearOfPath = std::fabs(glm::dot(r, left)) > fp.halfWidthAlong(left) + kBodyRadius + kCorridorMargin;
+  if (t.kind == 1 && receding && clearOfPath) return true;  // crossed the path, or its TTC is negative
+  if (glm::length(r) > 20.0f && receding) return true;
+  return false;
+}
+
+void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
+  for (size_t i = 0; i < threats_.size();) {
+    Threat& t = threats_[i];
+    if (passed(t, p)) {
+      const int32_t o = t.object;
+      sendRequest(AttentionRequest::Purge, o, false);
+      if (speedingFor_ == o) speedingFor_ = -1;
+      threats_.erase(threats_.begin() + static_cast<long>(i));
+      if (stoppedFor_ == o) resumeWalk();
+      continue;
+    }
+    // The walking agents track what was passed on to them: TTC from the current motions.
+    const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
+    const Footprint fp = objectFootprint(o);
+    const glm::vec2 r = fp.centre - walker_.body().p;
+    const glm::vec2 v = xz(*o.velocity.ptr()) - heading() * walkSpeed();
+    const float dist = std::max(0.0f, glm::length(r) - fp.halfWidthAlong(glm::length(r) > 1e-4f ? r / glm::length(r) : heading()) - kBodyRadius);
+    const float closing = glm::length(r) > 1e-4f ? -glm::dot(r, v) / glm::length(r) : 0.0f;
+    t.ttc = closing > 1e-4f ? dist / closing : 1e30f;
+    if (t.kind == 1 && t.action == 0) {
+      // Carrying on until the stop threshold - while the two are still on a collision course.
+      const float vl = glm::length(v);
+      const Approach a = closestApproach(r, v);
+      const glm::vec2 across = vl > 1e-4f ? leftOf(v / vl) : leftOf(heading());
+      const float personal = std::max(kMissMargin, kPersonalSpace * static_cast<float>(p.clearance));
+      if (a.distance <= kBodyRadius + fp.halfWidthAlong(across) + personal) decide(t, p, ctx);
+    }
+    ++i;
+  }
+}
+
+void NavigationAgent::advanceFrame(const FrameContext& ctx) {
+  const Params p = params();
+  const float dt = static_cast<float>(ctx.dt);
+  // An animator's key on the body takes it back from the walk: start again from there.
+  if (active_ && !actor_.body().position.heldBy(index())) {
+    active_ = 0;
+    const std::vector<glm::vec2> route = walker_.destinations();
+    const std::vector<int32_t> own = owners_;
+    walker_.start(PlanarFrame{xz(*actor_.body().position.ptr()), yawOfQuat(*actor_.body().orientation.ptr())});
+    setRoute(route, own);
+    actor_.body().orientation.release();
+    actor_.state.release();
+    stateText_.clear();
+  }
+  if (!requests_.empty()) {
+    const WalkRequest r = requests_.back();
+    requests_.clear();
+    applyRequest(r, ctx);
+  }
+  if (!active_ && !walker_.destinations().empty()) activate();
+
+  if (active_) {
+    pathVision(p, ctx);
+    updateThreats(p, ctx);
+    detectCollisions(p, ctx);
+    imminentInPath(p, ctx);
+  }
+  // Transforms: the actor's speed modifier, raised to pass in front of a side-on obstacle.
+  WalkTransforms tr = walker_.transforms();
+  tr.speedModifier = static_cast<float>(p.speedModifier);
+  tr.extentLength = 1.0f;
+  if (speedingFor_ >= 0) {
+    tr.speedModifier *= static_cast<float>(p.speedUpModifier);
+    tr.extentLength = static_cast<float>(p.speedUpExtent);
+  }
+  if (p.maxSpeed > 0) {
+    const float v = cycle_->speed() * tr.speedModifier * tr.extentLength;
+    if (v > p.maxSpeed) tr.speedModifier *= static_cast<float>(p.maxSpeed) / v;
+  }
+  walker_.setTransforms(tr);
+
+  WalkFrame f;
+  walker_.advance(active_ ? dt : 0.0f, f);
+  syncRoute();
+  if (active_) {
+    const bool walking = walker_.walking();
+    if (wasWalking_ && !walking && stoppedFor_ < 0 && walker_.destinations().empty()) {
+      arrived_ = 1;
+      event(EventType::Arrived, -1);
+    }
+    if (walking) arrived_ = 0;
+    // Turning on the spot to the requested heading once there.
+    if (arrived_ && face_) {
+      const PlanarFrame b = walker_.body();
+      const float d = wrapAngle(faceYaw_ - b.yaw);
+      const float stepYaw = std::clamp(d, -kTurnRate * dt, kTurnRate * dt);
+      if (std::fabs(d) > 1e-4f) {
+        walker_.start(PlanarFrame{b.p, wrapAngle(b.yaw + stepYaw)});
+        walker_.frame(f);
+      } else {
+        face_ = 0;
+      }
+    }
+    wasWalking_ = walking ? 1 : 0;
+    const bool turning = arrived_ && face_;
+    const float target = (walking || !arrived_ || turning) ? 1.0f : 0.0f;
+    const float rate = dt / (target > layerWeight_ ? kFadeIn : kFadeOut);
+    layerWeight_ = target > layerWeight_ ? std::min(target, layerWeight_ + rate) : std::max(target, layerWeight_ - rate);
+  }
+  publish(f, ctx);
+}
+
+void NavigationAgent::publish(const WalkFrame& f, const FrameContext&) {
+  const bool walking = walker_.walking();
+  if (active_) {
+    const PlanarFrame b = walker_.body();
+    actor_.body().position.set(glm::vec3(b.p.x, groundY_, b.p.y));
+    actor_.body().orientation.set(yawQuat(b.yaw));
+    const std::string s = walking ? "walking" : "standing";
+    if (s != stateText_) {
+      actor_.state.set(s);
+      stateText_ = s;
+    }
+    PoseLayer l;
+    l.pose = BodyPose::fromPose(f.pose, RigidTransform{f.root.rotation, f.root.translation + glm::vec3(0, groundY_, 0)});
+    l.weight = layerWeight_;
+    if (l.pose.finite()) layer_.set(l);
+  } else {
+    layer_.set(PoseLayer{});
+  }
+  walkingComm_.set(walking);
+  arrivedComm_.set(arrived_ != 0);
+  plantedComm_.set(walker_.planted());
+  stoppedForComm_.set(stoppedFor_);
+  speedingForComm_.set(speedingFor_);
+  const auto& d = walker_.destinations();
+  destinationComm_.set(d.empty() ? *actor_.body().position.ptr() : glm::vec3(d.front().x, groundY_, d.front().y));
+}
+
+void NavigationAgent::saveState(StateWriter& w) const {
+  walker_.save(w);
+  saveValue(w, owners_);
+  saveValue(w, savedRoute_);
+  saveValue(w, savedOwners_);
+  saveValue(w, requests_);
+  saveValue(w, threats_);
+  saveValue(w, inPath_);
+  w.pod(fix_);
+  w.pod(layerWeight_);
+  w.pod(faceYaw_);
+  w.pod(active_);
+  w.pod(face_);
+  w.pod(arrived_);
+  w.pod(wasWalking_);
+  w.pod(stoppedFor_);
+  w.pod(speedingFor_);
+  saveValue(w, stateText_);
+}
+
+void NavigationAgent::loadState(StateReader& r) {
+  walker_.load(r);
+  loadValue(r, owners_);
+  loadValue(r, savedRoute_);
+  loadValue(r, savedOwners_);
+  loadValue(r, requests_);
+  loadValue(r, threats_);
+  loadValue(r, inPath_);
+  r.pod(fix_);
+  r.pod(layerWeight_);
+  r.pod(faceYaw_);
+  r.pod(active_);
+  r.pod(face_);
+  r.pod(arrived_);
+  r.pod(wasWalking_);
+  r.pod(stoppedFor_);
+  r.pod(speedingFor_);
+  loadValue(r, stateText_);
+}
+
+NavigationAgent& addNavigationAgent(Timeline& timeline, Actor& actor, World& world, EventLog& log,
+                                    const SceneDescription& scene, const ActorDesc& desc) {
+  return timeline.add<NavigationAgent>(actor, world, log, scene, desc);
+}
+
+}  // namespace gp

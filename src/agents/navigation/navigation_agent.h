@@ -1,0 +1,167 @@
+#pragma once
+// NavigationAgent (Phase::Behaviour): one per actor. Walks the actor with a WalkGenerator through
+// its scene destinations (ActorDesc.destinations) and the walk requests other agents send, and runs
+// the reactive hierarchy of thesis 6.2.2-6.3 over it, led by attention (6.3):
+//  * path vision (the second peripheral vision agent of Figure 6.7): an obstacle entering the
+//    corridor ahead of a walking actor is sent to the attention manager - immediate when its TTC
+//    is below attention.immediate_ttc, else a monitor request - and joins the aware list;
+//  * collision detection only for the object the actor FIXATES (gaze.focus_object): the bearing
+//    at the fixation's start and now go to the constant-angle test (world/vision/
+//    collision_detector.h); a collision with positive TTC, confirmed by the two motions' miss
+//    distance being under the body's radius plus the obstacle's half-width, is reported
+//    (`collision_predicted`, value = TTC) and passed on to the walking agents below;
+//  * an object of the aware list in the path with TTC under walking.imminent_ttc goes straight to
+//    them (`imminent_in_path`, 6.3.1 footnote 2);
+//  * with walking.attention_gating false every avoid object within the perception radius is tested
+//    every frame instead (the bearing change extrapolated over a 0.3 s virtual fixation);
+//  * frontal collisions: walk around (`walk_around`): control points beside the obstacle where the
+//    actor meets it, on the side obstacle_avoidance.h chooses (ties random with walking.right_bias,
+//    from this agent's keyed stream "side"). A frontal MOVING obstacle too close to get round
+//    (meeting within one step) makes the actor stop until it has passed (`stop_for`);
+//  * side-on collisions: TTC above walking.safe_ttc: speed modifier and transform extent raised
+//    (`speed_up_for`) until the obstacle has passed; else carry on until TTC falls below
+//    walking.stop_ttc, then stop (`stop_for`) and start again (`resume`) when the obstacle has
+//    crossed the path or its TTC is negative;
+//  * gaze while navigating (6.4.3): a monitor request for an obstacle when it is first passed on
+//    (minimum distance 0.5 m, so the look ends as it is passed), an immediate gaze when stopping for
+//    it, and a purge of its requests when it has been passed.
+// Step over (6.4) and the global planner are separate modules (step_over.h, global_planner.h) this
+// agent does not use yet: every frontal obstacle is walked around.
+//
+// Comms (bundle actors.<id>.walk): `request` transient WalkRequest (walk_request.h); `walking`,
+// `arrived` bool; `planted` int (0 left, 1 right); `stopped_for`, `speeding_for` int (object
+// index or -1); `destination` vec3 (the next point it walks to; its position when none).
+// actors.<id>.motion.walk: the PoseLayer (pose_layer.h), weight 1 while it drives the body.
+// While active (from its first destination on) it holds the body object's position and
+// orientation (the floor point under the pelvis and the heading) and the actor's `state`
+// ("walking" / "standing"). A key the animator sets on the body takes it back: the walk restarts
+// from there. All private state is in saveState/loadState.
+#include <memory>
+#include <vector>
+
+#include "agents/agent.h"
+#include "agents/attention/attention_request.h"
+#include "agents/body/pose_layer.h"
+#include "agents/navigation/walk_request.h"
+#include "agents/scene/actor.h"
+#include "agents/walking/walk_generator.h"
+#include "world/event.h"
+#include "world/scene_file.h"
+#include "world/world.h"
+
+namespace gp {
+
+class Timeline;
+
+class NavigationAgent final : public Agent {
+ public:
+  // Loads the actor's walking clip (shared per file). Throws gp::Error naming the actor and `walk`.
+  NavigationAgent(Actor& actor, World& world, EventLog& log, const SceneDescription& scene, const ActorDesc& desc);
+
+  Phase phase() const override { return Phase::Behaviour; }
+  void reset() override;
+  void advanceFrame(const FrameContext& ctx) override;
+  void paramChanged(CommBase& comm) override;
+  void saveState(StateWriter& w) const override;
+  void loadState(StateReader& r) override;
+
+  const WalkGenerator& walker() const { return walker_; }
+  Comm<WalkRequest>& request() const { return request_; }
+
+  // An obstacle passed on to the walking agents (private state; no implicit padding).
+  struct Threat {
+    float ttc = 0;          // s, last computed
+    float since = 0;        // s, scene time it was passed on
+    int32_t object = -1;
+    int32_t kind = 0;       // 0 frontal, 1 side-on
+    int32_t action = 0;     // 0 carry on, 1 walk around, 2 speed up, 3 stop
+    int32_t side = 0;       // +1 left, -1 right, 0 not chosen
+    int32_t imminent = 0;   // came by the imminent-in-path route
+    int32_t announced = 0;  // bit 0 walk_around, 1 speed_up_for, 2 stop_for reported
+  };
+  // The fixation the collision detector is timing (private state).
+  struct Fixation {
+    float start = 0;        // s
+    float headingDeg = 0;
+    glm::vec3 eye{0.0f}, velocity{0.0f};
+    glm::vec3 objPosition{0.0f}, objVelocity{0.0f};
+    glm::quat objOrientation{1, 0, 0, 0};
+    int32_t object = -1;
+  };
+  const std::vector<Threat>& threats() const { return threats_; }
+
+ private:
+  struct Params {
+    double speedModifier, safeTtc, stopTtc, imminentTtc, speedUpModifier, speedUpExtent, clearance, angleTol,
+        rightBias, maxSpeed, immediateTtc, radius;
+    bool gating;
+  };
+  Params params() const;
+  PlanarFrame keyedStart() const;
+  void activate();
+  void applyRequest(const WalkRequest& r, const FrameContext& ctx);
+  void syncRoute();
+  void setRoute(const std::vector<glm::vec2>& pts, const std::vector<int32_t>& owners);
+  void clearDetours(int32_t object);
+  glm::vec2 heading() const;
+  float walkSpeed() const;
+  void pathVision(const Params& p, const FrameContext& ctx);
+  void detectCollisions(const Params& p, const FrameContext& ctx);
+  void imminentInPath(const Params& p, const FrameContext& ctx);
+  Threat* findThreat(int32_t object);
+  void passOn(int32_t object, float ttc, bool imminent, const Params& p, const FrameContext& ctx);
+  void decide(Threat& t, const Params& p, const FrameContext& ctx);
+  void walkAround(Threat& t, const Params& p);
+  void stopFor(Threat& t);
+  void resumeWalk();
+  void updateThreats(const Params& p, const FrameContext& ctx);
+  bool passed(const Threat& t, const Params& p) const;
+  void event(EventType type, int32_t object, double value = NAN);
+  void sendRequest(AttentionRequest::Kind kind, int32_t object, bool glance);
+  void publish(const WalkFrame& f, const FrameContext& ctx);
+
+  Actor& actor_;
+  World& world_;
+  EventLog& log_;
+  std::shared_ptr<const WalkCycle> cycle_;
+  std::vector<glm::vec2> sceneRoute_;  // the scene's destinations (floor x, z)
+  float groundY_ = 0;
+  RequestChannel attention_;
+  Comm<WalkRequest>& request_;
+  Comm<bool>& walkingComm_;
+  Comm<bool>& arrivedComm_;
+  Comm<int>& plantedComm_;
+  Comm<int>& stoppedForComm_;
+  Comm<int>& speedingForComm_;
+  Comm<glm::vec3>& destinationComm_;
+  Comm<PoseLayer>& layer_;
+  std::vector<const CommBase*> walkingParams_;
+  const Comm<double>* immediateTtc_;
+  const Comm<double>* radius_;
+  const Comm<int>* focusKind_ = nullptr;
+  const Comm<int>* focusObject_ = nullptr;
+  const Comm<std::vector<int32_t>>* aware_ = nullptr;
+
+  // Private state (snapshot).
+  WalkGenerator walker_;
+  std::vector<int32_t> owners_;          // per walker destination: -1 a route point, else the obstacle of a detour
+  std::vector<glm::vec2> savedRoute_;    // the route while stopped
+  std::vector<int32_t> savedOwners_;
+  std::vector<WalkRequest> requests_;    // received since the last frame
+  std::vector<Threat> threats_;
+  std::vector<int32_t> inPath_;          // sorted: obstacles in the corridor ahead last frame
+  Fixation fix_;
+  float layerWeight_ = 0;
+  float faceYaw_ = 0;                    // rad
+  int32_t active_ = 0, face_ = 0, arrived_ = 0, wasWalking_ = 0, stoppedFor_ = -1, speedingFor_ = -1;
+  std::string stateText_;                // what `state` was last set to
+  // Scratch (not state).
+  std::vector<uint32_t> scratch_;
+};
+
+// Adds the navigation agent of `actor` (the call Simulation makes for each actor, before its
+// mannequin agent so the mannequin shows this frame's step).
+NavigationAgent& addNavigationAgent(Timeline& timeline, Actor& actor, World& world, EventLog& log,
+                                    const SceneDescription& scene, const ActorDesc& desc);
+
+}  // namespace gp

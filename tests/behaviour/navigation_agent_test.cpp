@@ -1,0 +1,120 @@
+// The navigation agent wired into the scene: an actor walks through its destinations on the walk
+// generator, drives its body object and state, publishes the walk comms and pose layer, obeys walk
+// requests, and its whole state is in the snapshots (scrubbing and recomputing are bit-identical).
+#include <gtest/gtest.h>
+
+#include "agents/navigation/navigation_agent.h"
+#include "agents/timeline.h"
+#include "navigation_test_util.h"
+
+namespace gp {
+namespace {
+
+SceneDescription openScene(const std::string& actorExtra, int frames = 300) {
+  const std::string text = R"({"format": "geppetto-scene/1", "fps": 25, "frames": )" + std::to_string(frames) +
+                           R"(, "seed": 3, "objects": [], "actors": [{"id": "anna", "position": [0, 0, 0], "yaw": 0)" +
+                           actorExtra + "}]}";
+  return parseSceneText(text, "test.json");
+}
+
+TEST(NavigationAgent, WalksToItsDestinationDrivingTheBodyAndArrives) {
+  Simulation sim(openScene(R"(, "destinations": [[0, 0, 6]])", 250));
+  const auto recs = navtest::run(sim);
+  EXPECT_EQ(recs[0]["actors"]["anna"]["state"], "walking");
+  const glm::vec3 end = navtest::rootOf(recs.back(), "anna");
+  EXPECT_NEAR(end.x, 0.0f, 0.15f);
+  EXPECT_NEAR(end.z, 6.0f, 0.4f);
+  EXPECT_EQ(recs.back()["actors"]["anna"]["state"], "standing");
+  EXPECT_TRUE(recs.back()["actors"]["anna"]["walk"]["arrived"].get<bool>());
+  EXPECT_EQ(navtest::events(recs, "arrived", "anna").size(), 1u);
+  // Mid-walk the body object moves at the cycle's speed (within 15%), and the planted foot alternates.
+  const NavigationAgent* nav = static_cast<NavigationAgent*>(sim.timeline().findAgent("navigation.anna"));
+  ASSERT_NE(nav, nullptr);
+  const float v = (navtest::rootOf(recs[100], "anna").z - navtest::rootOf(recs[50], "anna").z) / 2.0f;
+  EXPECT_NEAR(v, nav->walker().cycle().speed(), 0.15f * nav->walker().cycle().speed());
+  int swaps = 0;
+  for (size_t i = 1; i < 100; ++i)
+    if (recs[i]["actors"]["anna"]["walk"]["planted"] != recs[i - 1]["actors"]["anna"]["walk"]["planted"]) ++swaps;
+  EXPECT_GE(swaps, 3);
+  // The walk layer is what the mannequin shows: the posed pelvis is over the body object.
+  const auto& a = recs[75]["actors"]["anna"];
+  ASSERT_TRUE(a.contains("effectors"));
+  EXPECT_NEAR(a["effectors"]["left_foot"][1].get<double>(), 0.0, 0.25);
+}
+
+TEST(NavigationAgent, ActorWithoutDestinationsKeepsItsKeyedBody) {
+  Simulation sim(openScene("", 50));
+  const auto recs = navtest::run(sim);
+  EXPECT_EQ(recs.back()["actors"]["anna"]["state"], "standing");
+  EXPECT_FALSE(recs.back()["actors"]["anna"]["walk"]["walking"].get<bool>());
+  EXPECT_EQ(navtest::rootOf(recs.back(), "anna"), navtest::rootOf(recs[0], "anna"));
+  EXPECT_TRUE(sim.findActor("anna")->body().position.followsKeys());
+}
+
+// A stand-in for a competence: sends one walk request at a given frame.
+class Requester final : public Agent {
+ public:
+  Requester(Comm<WalkRequest>& c, int frame, WalkRequest r) : Agent("test.requester"), c_(c), frame_(frame), r_(r) {}
+  Phase phase() const override { return Phase::Behaviour; }
+  void advanceFrame(const FrameContext& ctx) override {
+    if (ctx.frame == frame_) c_.set(r_);
+  }
+
+ private:
+  Comm<WalkRequest>& c_;
+  int frame_;
+  WalkRequest r_;
+};
+
+TEST(NavigationAgent, WalkRequestReplacesThePathAndFacesTheEndHeading) {
+  Simulation sim(openScene(R"(, "destinations": [[0, 0, 20]])", 300));
+  auto& req = sim.timeline().root().child("actors").child("anna").child("walk").get<WalkRequest>("request");
+  sim.timeline().add<Requester>(req, 25, WalkRequest{glm::vec3(3, 0, 4), 90.0f, 1, 7});
+  const auto recs = navtest::run(sim);
+  const glm::vec3 end = navtest::rootOf(recs.back(), "anna");
+  EXPECT_NEAR(end.x, 3.0f, 0.4f);
+  EXPECT_NEAR(end.z, 4.0f, 0.4f);
+  EXPECT_NEAR(recs.back()["actors"]["anna"]["yaw"].get<double>(), 90.0, 3.0);
+  EXPECT_TRUE(recs.back()["actors"]["anna"]["walk"]["arrived"].get<bool>());
+}
+
+uint64_t hashOf(const std::vector<uint8_t>& v) {
+  uint64_t h = 0xcbf29ce484222325ULL;
+  for (uint8_t b : v) h = (h ^ b) * 0x100000001b3ULL;
+  return h;
+}
+
+TEST(NavigationAgent, ScrubbingAndRecomputingAreBitIdentical) {
+  // Two walkers meeting head on: walking, avoidance and attention state all take part.
+  const std::string text = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 200, "seed": 5, "objects": [
+      {"id": "post", "shape": {"box": [0.4, 2, 0.4]}, "position": [0.1, 0, 6], "flags": ["avoid"]}],
+    "actors": [{"id": "anna", "position": [0, 0, 0], "yaw": 0, "destinations": [[0, 0, 14]]},
+               {"id": "bob", "position": [0.2, 0, 14], "yaw": 180, "destinations": [[0.2, 0, 0]]}]})";
+  Simulation sim(parseSceneText(text, "scrub.json"));
+  Timeline& t = sim.timeline();
+  std::vector<uint64_t> ref;
+  std::vector<std::string> dumps;
+  for (int f = 0; f < 200; ++f) {
+    t.goTo(f);
+    ref.push_back(hashOf(t.captureState()));
+    dumps.push_back(sim.frameRecord().dump());
+  }
+  for (int f : {0, 63, 199, 12}) {
+    t.goTo(f);
+    EXPECT_EQ(hashOf(t.captureState()), ref[static_cast<size_t>(f)]) << "cached frame " << f;
+    EXPECT_EQ(sim.frameRecord().dump(), dumps[static_cast<size_t>(f)]);
+  }
+  t.invalidateFrom(50);
+  for (int f = 50; f < 200; ++f) {
+    t.goTo(f);
+    ASSERT_EQ(hashOf(t.captureState()), ref[static_cast<size_t>(f)]) << "recomputed frame " << f;
+    ASSERT_EQ(sim.frameRecord().dump(), dumps[static_cast<size_t>(f)]) << "frame " << f;
+  }
+  // A fresh simulation gives the same dump.
+  Simulation again(parseSceneText(text, "scrub.json"));
+  const auto recs = navtest::run(again);
+  for (size_t f = 0; f < recs.size(); ++f) ASSERT_EQ(recs[f].dump(), dumps[f]) << "fresh run, frame " << f;
+}
+
+}  // namespace
+}  // namespace gp
