@@ -23,6 +23,8 @@ struct ViewOptions {
   std::string scene;
   std::string size = "1280x800";
   gui::ViewerOptions viewer;
+  double autosaveSeconds = 60;  // s, 0: off
+  bool recover = false;         // restore the recovery copy without asking
 };
 
 int preview(const RenderSource& src, const ViewOptions& o, const std::string& why) {
@@ -65,6 +67,13 @@ int runView(ViewOptions o) {
     src = openRenderSource("");
   } else {
     doc = Document::open(o.scene);
+    if (o.recover) {
+      if (!Document::hasRecovery(o.scene)) {
+        std::cerr << "geppetto view: --recover: there is no recovery copy of " << o.scene << " (" << Document::recoveryPath(o.scene) << ")\n";
+        return kUsage;
+      }
+      doc->restoreRecovery();
+    }
     src = renderSourceFor(doc->sim(), o.scene);
   }
   const glm::ivec2 size = parseSize(o.size);
@@ -103,7 +112,7 @@ int runView(ViewOptions o) {
           cameras = std::move(f.cameras);
         };
       },
-      o.viewer.logEvents);
+      o.viewer.logEvents, o.autosaveSeconds);
   try {
     return gui::runViewer(model, o.viewer);
   } catch (const gui::DisplayUnavailable& e) {
@@ -125,6 +134,9 @@ GP_COMMAND("view", "Open the viewer on a scene (without a display: render a shor
              sub.add_option("--quit-after-frames", o->viewer.quitAfterFrames, "Close after N UI frames (scripted tests)");
              sub.add_option("--screenshot", o->viewer.screenshotPath, "Write the last UI frame to this PNG on closing");
              sub.add_flag("--log-events", o->viewer.logEvents, "Print widget positions and picks on stdout (for scripts)");
+             sub.add_option("--autosave", o->autosaveSeconds, "Seconds between recovery copies of unsaved work (default 60; 0: off)")
+                 ->check(CLI::NonNegativeNumber);
+             sub.add_flag("--recover", o->recover, "Restore the recovery copy left by a session that died, without asking");
              return [o] { return runView(*o); };
            });
 

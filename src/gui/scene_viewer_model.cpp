@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -18,17 +19,59 @@ void disabledItem(const char* label, const char* why) {
 }
 }  // namespace
 
-SceneViewerModel::SceneViewerModel(Document& doc, DrawerFactory drawers, bool logEvents)
-    : doc_(doc), drawers_(std::move(drawers)), log_(logEvents) {
+SceneViewerModel::SceneViewerModel(Document& doc, DrawerFactory drawers, bool logEvents, double autosaveSeconds)
+    : doc_(doc), drawers_(std::move(drawers)), log_(logEvents), autosave_(std::max(0.0, autosaveSeconds)) {
   if (!doc_.scene().actors.empty()) actor_ = doc_.scene().actors.front().id;
+  recoveryPending_ = Document::hasRecovery(doc_.path());
+  if (recoveryPending_ && log_) std::printf("recovery: %s\n", Document::recoveryPath(doc_.path()).c_str()), std::fflush(stdout);
 }
 
 std::string SceneViewerModel::title() const {
   const std::string name = doc_.path().empty() ? std::string("untitled scene") : doc_.path();
-  return doc_.canUndo() ? name + " (edited)" : name;
+  return doc_.dirty() ? name + " (unsaved)" : name;
 }
 
-void SceneViewerModel::update(int currentFrame, double budgetSeconds) { doc_.computeSlice(currentFrame, budgetSeconds); }
+void SceneViewerModel::update(int currentFrame, double budgetSeconds) {
+  doc_.computeSlice(currentFrame, budgetSeconds);
+  if (autosave_ > 0 && !recoveryPending_) {
+    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    guarded([&] {
+      if (doc_.autosave(now, autosave_)) logged("autosaved to " + Document::recoveryPath(doc_.path()));
+    });
+  }
+}
+
+void SceneViewerModel::closing() {
+  if (recoveryPending_) return;  // never answered: keep the copy for next time
+  guarded([&] {
+    if (doc_.dirty()) doc_.writeRecovery(), logged("unsaved work kept in " + Document::recoveryPath(doc_.path()));
+    else doc_.discardRecovery();
+  });
+}
+
+void SceneViewerModel::recoveryPrompt() {
+  if (!recoveryPending_) return;
+  if (!ImGui::IsPopupOpen("Restore unsaved work?")) ImGui::OpenPopup("Restore unsaved work?");
+  if (!ImGui::BeginPopupModal("Restore unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ++menuFrames_;
+  ImGui::TextUnformatted("The last session ended with unsaved changes to this scene.");
+  ImGui::Text("A copy is in %s.", Document::recoveryPath(doc_.path()).c_str());
+  if (ImGui::Button("Restore")) {
+    recoveryPending_ = false;
+    guarded([&] { doc_.restoreRecovery(), logged("restored " + Document::recoveryPath(doc_.path())); });
+    ImGui::CloseCurrentPopup();
+  }
+  layout("recovery_restore");
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) {
+    recoveryPending_ = false;
+    doc_.discardRecovery();
+    logged("discarded the recovery copy");
+    ImGui::CloseCurrentPopup();
+  }
+  layout("recovery_discard");
+  ImGui::EndPopup();
+}
 
 void SceneViewerModel::buildFrame(int frame, render::RenderScene& scene, render::CameraTargets& cameras) {
   if (drawerGeneration_ != doc_.generation() || !drawer_) {
@@ -322,6 +365,11 @@ void SceneViewerModel::actorMenu(int frame) {
 
 void SceneViewerModel::drawWindows(int currentFrame) {
   const ImGuiIO& io = ImGui::GetIO();
+  if (recoveryPending_) {
+    recoveryPrompt();
+    if (!recoveryPending_) menuFrames_ = 0;
+    return;  // modal: nothing else until it is answered
+  }
   if (!io.WantTextInput && io.KeyCtrl) {
     if (ImGui::IsKeyPressed('Z') && doc_.canUndo()) doc_.undo(), logged("undo");
     if (ImGui::IsKeyPressed('Y') && doc_.canRedo()) doc_.redo(), logged("redo");

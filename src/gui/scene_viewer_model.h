@@ -23,7 +23,10 @@ using DrawerFactory = std::function<FrameDrawer(Simulation&)>;
 class SceneViewerModel : public ViewerModel {
  public:
   // logEvents: print the menus' widget rectangles and every edit on stdout (for scripts).
-  SceneViewerModel(Document& doc, DrawerFactory drawers, bool logEvents = false);
+  // Autosave: every `autosaveSeconds` (> 0; 0 turns it off) of wall time a dirty document is
+  // copied to its recovery file (Document::autosave). If a recovery file exists when the model
+  // is made (the last session died with unsaved work), the window first asks whether to restore it.
+  SceneViewerModel(Document& doc, DrawerFactory drawers, bool logEvents = false, double autosaveSeconds = 60);
 
   std::string title() const override;
   int frameCount() const override { return doc_.scene().frames; }
@@ -38,6 +41,9 @@ class SceneViewerModel : public ViewerModel {
   bool dragStart(int frame, const render::PickHit& hit) override;
   void dragTo(int frame, const glm::vec3& ground) override;
   void dragEnd(int frame) override;
+  // Closing with unsaved work leaves a fresh recovery copy (nothing is lost by closing without
+  // saving); closing clean removes the copy, unless the restore question was never answered.
+  void closing() override;
 
   const std::string& selectedActor() const { return actor_; }
 
@@ -45,6 +51,7 @@ class SceneViewerModel : public ViewerModel {
   enum class Menu { None, Object, Actor };
   PhysicalObject* objectOfPick(uint32_t pickId) const;
   void objectMenu(int frame);
+  void recoveryPrompt();
   void actorMenu(int frame);
   void paramSliders(CommBundle& bundle, int frame, const char* group);
   bool attentionWired() const;
@@ -71,6 +78,8 @@ class SceneViewerModel : public ViewerModel {
   bool dragMoved_ = false;
   glm::vec3 dragOffset_{0.0f};  // m, object position minus the grabbed ground point
   std::string status_;        // last edit or error, shown in the status window
+  double autosave_;           // s, 0: off
+  bool recoveryPending_ = false;  // a recovery copy waits for the animator's answer
 };
 
 }  // namespace gp::gui

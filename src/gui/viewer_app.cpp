@@ -472,6 +472,7 @@ int runViewer(ViewerModel& model, const ViewerOptions& opt) {
     seenEvents = g_events;
     glfwPollEvents();
   }
+  model.closing();
   return 0;
 }
 

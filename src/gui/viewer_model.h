@@ -47,6 +47,8 @@ class ViewerModel {
   }
   virtual void dragTo(int frame, const glm::vec3& ground) { (void)frame, (void)ground; }
   virtual void dragEnd(int frame) { (void)frame; }
+  // The window is closing (normally: a crash never gets here, which is what autosave is for).
+  virtual void closing() {}
 };
 
 }  // namespace gp::gui

@@ -3,46 +3,37 @@
 # can, chooses "Glance at it" in its pop-up menu, saves with Ctrl+S, and checks the screenshot
 # and the saved sidecar of edits.
 # Exits 77 (skipped) when Xvfb or xdotool is missing.
-# Usage: e2e_view_edit.sh GEPPETTO_BINARY [OUTPUT_DIR]
+# Usage: e2e_view_glance.sh GEPPETTO_BINARY [OUTPUT_DIR]
 set -u
 bin="$1"
 out="${2:-$(mktemp -d)}"
-command -v xvfb-run >/dev/null && command -v xdotool >/dev/null || { echo "SKIP: xvfb-run or xdotool missing"; exit 77; }
+here="$(cd "$(dirname "$0")" && pwd)"
+. "$here/lib_e2e.sh"
+e2e_require
 mkdir -p "$out"
-cat > "$out/scene.json" <<'JSON'
-{"format": "geppetto-scene/1", "fps": 25, "frames": 100,
- "objects": [{"id": "can", "shape": {"box": [0.6, 0.8, 0.6]}, "position": [0.8, 0, 1.5],
-              "features": {"interest": 0.2}, "colour": [0.85, 0.15, 0.1]}],
- "actors": [{"id": "anna", "position": [-0.8, 0, 0]}],
- "cameras": [{"name": "main", "position": [0, 2.2, -4.5], "target": [0, 0.6, 0.8], "fov_deg": 50}]}
-JSON
+e2e_scene "$out/scene.json"
 rm -f "$out/scene.edits.json" "$out/shot.png"
 cat > "$out/drive.sh" <<'DRIVE'
 #!/bin/bash
 # Runs inside xvfb-run: starts the viewer, waits for its layout lines, clicks through.
 set -u
-bin="$1"; out="$2"
+bin="$1"; out="$2"; here="$3"
+. "$here/lib_e2e.sh"
 "$bin" view "$out/scene.json" --size 1024x640 --log-events --quit-after 18 --screenshot "$out/shot.png" > "$out/log.txt" 2>&1 &
 pid=$!
-wait_for() { for _ in $(seq 1 200); do grep -q "$1" "$out/log.txt" && return 0; sleep 0.1; done; echo "timeout waiting for $1"; return 1; }
-wait_for "layout: pick" || exit 1
+wait_for "$out/log.txt" "layout: pick" || exit 1
 win=$(xdotool search --sync --name "Geppetto" | head -1)
 # The can is the first object: pick id 1.
-read -r x y <<<"$(grep -m1 '^layout: pick 1 ' "$out/log.txt" | awk '{print $4, $5}')"
-xdotool mousemove --window "$win" "$x" "$y"; sleep 0.3; xdotool click --window "$win" 1
-wait_for "layout: action.Glance at it" || exit 1
-read -r x0 y0 x1 y1 <<<"$(grep -m1 '^layout: action.Glance at it ' "$out/log.txt" | awk '{print $5, $6, $7, $8}')"
-sx=$(( (x0 + x1) / 2 )); sy=$(( (y0 + y1) / 2 ))
-xdotool mousemove --window "$win" "$sx" "$sy"; sleep 0.3
-xdotool mousedown --window "$win" 1; sleep 0.2; xdotool mouseup --window "$win" 1; sleep 0.5
-wait_for "edit: Glance at it" || exit 1
-# Held long enough to span a UI frame (ImGui 1.86 samples keys once per frame).
-xdotool keydown --window "$win" ctrl s; sleep 0.6; xdotool keyup --window "$win" s ctrl
-wait_for "edit: saved" || exit 1
+click_pick "$win" "$out/log.txt" 1
+wait_for "$out/log.txt" "layout: action.Glance at it" || exit 1
+click_layout "$win" "$out/log.txt" "action.Glance at it"
+wait_for "$out/log.txt" "edit: Glance at it" || exit 1
+ctrl_key "$win" s
+wait_for "$out/log.txt" "edit: saved" || exit 1
 wait $pid
 DRIVE
 chmod +x "$out/drive.sh"
-xvfb-run -a -s "-screen 0 1024x640x24" "$out/drive.sh" "$bin" "$out"
+xvfb-run -a -s "-screen 0 1024x640x24" "$out/drive.sh" "$bin" "$out" "$here"
 rc=$?
 cat "$out/log.txt"
 [ $rc -eq 0 ] || { echo "FAIL: the drive script failed ($rc)"; exit 1; }

@@ -165,6 +165,7 @@ void Document::write(CommBase& c, int frame, const std::optional<KeyVal>& v) {
 }
 
 void Document::push(Command c, bool merge) {
+  if (savedDone_ != kUnreachable && savedDone_ > done_) savedDone_ = kUnreachable;  // the saved state is being dropped
   history_.resize(done_);  // a new edit drops what could have been redone
   if (merge && !history_.empty()) {
     auto* last = std::get_if<CommEdit>(&history_.back());
@@ -173,11 +174,14 @@ void Document::push(Command c, bool merge) {
     if (last && now && !last->changes.empty() && now->changes.size() == 1 &&
         last->changes.back().path == now->changes.back().path && last->changes.back().frame == now->changes.back().frame) {
       last->changes.back().after = now->changes.back().after;
+      if (savedDone_ == done_) savedDone_ = kUnreachable;  // the saved state included the old target
+      ++revision_;
       return;
     }
   }
   history_.push_back(std::move(c));
   done_ = history_.size();
+  ++revision_;
 }
 
 Document::KeyChange Document::change(const std::string& path, int frame, std::optional<KeyVal> after) {
@@ -341,6 +345,7 @@ void Document::undo() {
   if (!canUndo()) return;
   Command& c = history_[done_ - 1];
   --done_;
+  ++revision_;
   if (auto* e = std::get_if<CommEdit>(&c)) {
     for (auto k = e->changes.rbegin(); k != e->changes.rend(); ++k) write(commAt(k->path), k->frame, k->before);
   } else {
@@ -353,6 +358,7 @@ void Document::redo() {
   if (!canRedo()) return;
   Command& c = history_[done_];
   ++done_;
+  ++revision_;
   if (auto* e = std::get_if<CommEdit>(&c)) {
     for (const KeyChange& k : e->changes) write(commAt(k.path), k.frame, k.after);
   } else {
@@ -364,6 +370,15 @@ void Document::redo() {
 void Document::save(const std::string& path) {
   const std::string p = path.empty() ? path_ : path;
   if (p.empty()) throw Error("save: the document has no file name");
+  writeFiles(p);
+  if (path_.empty()) path_ = p;
+  if (p == path_) {
+    savedDone_ = done_;
+    discardRecovery();
+  }
+}
+
+void Document::writeFiles(const std::string& p) const {
   nlohmann::json edits = nlohmann::json::array();
   auto add = [&](const KeyChange& e) {
     nlohmann::json j{{"path", e.path}, {"frame", e.frame}, {"value", e.after ? e.after->value : nlohmann::json()}};
@@ -382,7 +397,66 @@ void Document::save(const std::string& path) {
   } else {
     writeAtomically(side, nlohmann::json{{"format", "geppetto-edits/1"}, {"edits", edits}}.dump(1) + "\n");
   }
-  if (path_.empty()) path_ = p;
+}
+
+std::string Document::recoveryPath(const std::string& scenePath) {
+  namespace fs = std::filesystem;
+  if (scenePath.empty()) {
+    fs::path dir;
+    if (const char* x = std::getenv("XDG_STATE_HOME"); x && *x) dir = x;
+    else if (const char* h = std::getenv("HOME"); h && *h) dir = fs::path(h) / ".local" / "state";
+    else dir = fs::temp_directory_path();
+    return (dir / "geppetto" / "untitled.recovery.json").string();
+  }
+  const fs::path p(scenePath);
+  return (p.parent_path() / (p.stem().string() + ".recovery.json")).string();
+}
+
+bool Document::hasRecovery(const std::string& scenePath) {
+  std::error_code ec;
+  return std::filesystem::exists(recoveryPath(scenePath), ec);
+}
+
+void Document::writeRecovery() {
+  const std::string r = recoveryPath(path_);
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(r).parent_path(), ec);
+  try {
+    writeFiles(r);
+  } catch (const Error& e) {
+    throw Error(std::string("autosave: could not write the recovery copy (the scene file is untouched): ") + e.what());
+  }
+  recoveryRevision_ = revision_;
+}
+
+bool Document::autosave(double now, double interval) {
+  if (lastAutosave_ < 0) lastAutosave_ = now;
+  if (!dirty() || revision_ == recoveryRevision_ || now - lastAutosave_ < interval) return false;
+  writeRecovery();
+  lastAutosave_ = now;
+  return true;
+}
+
+void Document::discardRecovery() const {
+  const std::string r = recoveryPath(path_);
+  std::error_code ec;
+  std::filesystem::remove(r, ec);
+  std::filesystem::remove(sidecarPath(r), ec);
+}
+
+void Document::restoreRecovery() {
+  const std::string r = recoveryPath(path_);
+  if (!hasRecovery(path_)) throw Error(r + ": there is no recovery copy to restore");
+  std::unique_ptr<Document> d = open(r);  // throws naming the file, before anything here changes
+  scene_ = d->scene_;
+  baseline_ = d->baseline_;
+  history_.clear();
+  done_ = 0;
+  savedDone_ = kUnreachable;  // what we hold is not what the file holds
+  sim_ = std::move(d->sim_);
+  ++generation_;
+  ++revision_;
+  recoveryRevision_ = revision_;  // what is on disk as the recovery copy is what we hold
 }
 
 int Document::framesReady() const { return std::min(sim_->timeline().validEnd(), scene_.frames); }

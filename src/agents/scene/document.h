@@ -78,8 +78,33 @@ class Document {
   size_t historySize() const { return history_.size(); }
 
   // Writes the description (saveScene, atomic) and the sidecar of comm edits (atomic).
-  // An empty path: the document's path. Throws gp::Error.
+  // An empty path: the document's path. Throws gp::Error. A successful save of the document's
+  // own file removes its recovery file: the work is safe on disk.
   void save(const std::string& path = {});
+
+  // ---- Recovery (issue 10: the application never loses an animator's work).
+  // Every change (an edit, an undo, a redo) bumps the revision. The document is dirty when what
+  // it holds differs from the file: undoing back to the saved state makes it clean again.
+  uint64_t revision() const { return revision_; }
+  bool dirty() const { return done_ != savedDone_; }
+  // Where the recovery copy of a scene lives: SCENE_FOLDER/STEM.recovery.json (next to the scene,
+  // so the scene's relative asset paths still resolve), with its own sidecar of edits; for a
+  // document without a file, $XDG_STATE_HOME (or ~/.local/state)/geppetto/untitled.recovery.json.
+  static std::string recoveryPath(const std::string& scenePath);
+  static bool hasRecovery(const std::string& scenePath);
+  // Autosave, called by the application's loop with its clock (seconds, monotonic): writes the
+  // recovery copy when the document is dirty, has changed since the last recovery copy, and at
+  // least `intervalSeconds` (> 0) have passed since that copy (or since the first call). Returns
+  // true when it wrote. Throws gp::Error when the copy cannot be written (the scene is untouched).
+  bool autosave(double nowSeconds, double intervalSeconds);
+  // Writes the recovery copy now (atomically; the document's own file is not touched).
+  void writeRecovery();
+  // Removes the recovery copy (after a save, or when the animator declines to restore it).
+  void discardRecovery() const;
+  // Replaces this document's contents with its recovery copy (the scene and the edits in it);
+  // the path stays the document's own, so saving writes the real file, and the result is dirty.
+  // Throws gp::Error naming the recovery file and changes nothing if it cannot be read.
+  void restoreRecovery();
 
   // ---- Computing in slices (the UI thread calls this once per UI frame).
   // Computes stale frames towards `frame` (then on to the end of the scene) for at most about
@@ -126,6 +151,13 @@ class Document {
   std::vector<Command> history_;
   size_t done_ = 0;  // commands [0, done_) are applied
   uint64_t generation_ = 0;
+  uint64_t revision_ = 0, recoveryRevision_ = 0;
+  // The history position the file holds; kUnreachable when no undo/redo can get back to it.
+  static constexpr size_t kUnreachable = ~size_t(0);
+  size_t savedDone_ = 0;
+  double lastAutosave_ = -1;  // s, the application's clock at the last recovery copy (or first call)
+
+  void writeFiles(const std::string& path) const;
 };
 
 }  // namespace gp
