@@ -130,8 +130,9 @@ void expectGoodCrossing(const StepOverRun& r, const char* name) {
   ASSERT_GE(r.lead, 0) << "both feet must pass over the box";
   const Crossing& lead = r.cross[r.lead];
   const Crossing& trail = r.cross[1 - r.lead];
-  std::printf("[%s] lead clearance %.3f m at %.0f%%, trail %.3f m at %.0f%%, %d frames inside the box\n", name,
-              lead.clearance, 100 * lead.fraction, trail.clearance, 100 * trail.fraction, r.penetrations);
+  std::printf("[%s] lead clearance %.3f m at %.0f%%, trail %.3f m at %.0f%%, %d frames inside the box, planned at a TTC "
+              "difference of %.2f steps\n", name, lead.clearance, 100 * lead.fraction, trail.clearance, 100 * trail.fraction,
+              r.penetrations, r.events.empty() ? 0.0f : r.events[0].ttcDifference);
   EXPECT_EQ(r.penetrations, 0) << "a foot went into the box";
   EXPECT_GE(lead.clearance, 0.10f);
   EXPECT_LE(lead.clearance, 0.25f);
@@ -162,8 +163,8 @@ TEST(StepOver, ProjectWalkClearsTheBox) {
   const auto t0 = std::chrono::steady_clock::now();
   const Box box;
   // Sighted from several distances, so the approach regulation starts from different phases.
-  for (float startZ : {-4.0f, -4.3f, -4.55f}) {
-    const StepOverRun r = run(walktest::walkCycle(walktest::kWalks[0]), box, startZ, 3.0f);
+  for (float startZ : {-4.0f, -4.3f, -4.55f, -8.0f}) {
+    const StepOverRun r = run(walktest::walkCycle(walktest::kWalks[0]), box, startZ, startZ < -5 ? 6.0f : 3.0f, 12.0f);
     expectGoodCrossing(r, "walk.bvh");
   }
   std::printf("3 runs: %.2f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

@@ -137,7 +137,7 @@ void StepOverPlanner::begin(const StepObstacle& o, const WalkGenerator& g) {
   phase_ = StepOverPhase::Approaching;
   stage_ = 0;
   lead_ = crossingFoot_ = -1;
-  extent_ = 1.0f;
+  extent_ = -1.0f;
   height_ = 1.0f;
   peak_ = -1.0f;
   pendingRestore_ = false;
@@ -227,9 +227,10 @@ void StepOverPlanner::stepStart(const WalkGenerator& g, StepOverUpdate& u) {
       const Plan pl = ideal(sn, k);
       const float R = pl.leadOff - P;
       if (R > 0.5f * sn) {
-        // Approach: regulate the next step so that a later footfall meets the lead's take-off.
+        // Approach: within three steps, regulate the next step so that a later footfall meets the
+        // lead's take-off; farther away, walk normally.
         const float m = std::max(1.0f, std::round(R / sn));
-        extent_ = std::clamp((R - (m - 1.0f) * sn) / sn, 0.7f, 1.3f);
+        extent_ = m > 3.0f ? -1.0f : std::clamp((R - (m - 1.0f) * sn) / sn, 0.7f, 1.3f);
         return;
       }
       std::string why;

@@ -146,7 +146,7 @@ class StepOverPlanner {
   float near_ = 0, far_ = 0, top_ = 0;
   int lead_ = -1, stage_ = 0;  // stage: 0 approach, 1 lead to take-off, 2 trail placement, 3 lead crossing, 4 trail crossing
   Plan plan_;
-  float extent_ = 1.0f, height_ = 1.0f, peak_ = -1.0f;
+  float extent_ = -1.0f, height_ = 1.0f, peak_ = -1.0f;  // extent < 0: base's
   int crossingFoot_ = -1;
   float clearance_ = 0;
   float swingFrom_ = 0, swingTo_ = 0;  // centre x of the crossing foot at lift-off and landing
