@@ -294,7 +294,7 @@ GlobalPlanner GlobalPlanner::build(const std::vector<NavObstacle>& obstacles, co
   g.p_ = p;
   g.mesh_.reset(dtAllocNavMesh());
   if (!g.mesh_ || dtStatusFailed(g.mesh_->init(data, size, DT_TILE_FREE_DATA))) {
-    if (!g.mesh_) dtFree(data);
+    dtFree(data);  // a failed init does not take the data
     throw Error("global planner: Detour could not initialise the navigation mesh");
   }
   g.query_.reset(dtAllocNavMeshQuery());
@@ -347,9 +347,9 @@ PlannedPath GlobalPlanner::findPath(glm::vec2 from, glm::vec2 to, float snap) co
     r.reason = offMesh("goal", to);
     return r;
   }
-  dtPolyRef polys[kMaxPolys];
+  std::vector<dtPolyRef> polys(kMaxPolys);
   int n = 0;
-  const dtStatus st = query_->findPath(sa, sb, pa, pb, &filter, polys, &n, kMaxPolys);
+  const dtStatus st = query_->findPath(sa, sb, pa, pb, &filter, polys.data(), &n, kMaxPolys);
   if (dtStatusFailed(st) || n == 0) {
     r.reason = "Detour found no corridor from " + pt(from) + " to " + pt(to);
     return r;
@@ -357,15 +357,16 @@ PlannedPath GlobalPlanner::findPath(glm::vec2 from, glm::vec2 to, float snap) co
   float end[3] = {pb[0], pb[1], pb[2]};
   r.reached = polys[n - 1] == sb;
   if (!r.reached) query_->closestPointOnPoly(polys[n - 1], pb, end, nullptr);
-  float straight[kMaxPolys * 3];
+  std::vector<float> straight(3 * kMaxPolys);
   int ns = 0;
-  if (dtStatusFailed(query_->findStraightPath(pa, end, polys, n, straight, nullptr, nullptr, &ns, kMaxPolys)) || ns == 0) {
+  if (dtStatusFailed(query_->findStraightPath(pa, end, polys.data(), n, straight.data(), nullptr, nullptr, &ns, kMaxPolys)) ||
+      ns == 0) {
     r.reached = false;
     r.reason = "Detour could not straighten the corridor from " + pt(from) + " to " + pt(to);
     return r;
   }
   for (int i = 0; i < ns; ++i) {
-    const glm::vec2 q(straight[3 * i], straight[3 * i + 2]);
+    const glm::vec2 q(straight[static_cast<size_t>(3 * i)], straight[static_cast<size_t>(3 * i + 2)]);
     if (!r.waypoints.empty()) r.length += glm::length(q - r.waypoints.back());
     r.waypoints.push_back(q);
   }
