@@ -36,7 +36,7 @@ if [[ "${GEPPETTO_SKIP_SANITIZE:-0}" != 1 ]]; then
   # build/sanitize/fuzz/artifacts/ and fails the run; turn it into a regression test.
   fuzz_root=build/sanitize/fuzz
   mkdir -p "$fuzz_root/artifacts"
-  for target in scene bvh rig obj off ply gltf glb; do
+  for target in scene bvh rig obj off ply gltf glb competence; do
     rm -rf "${fuzz_root:?}/$target"
     mkdir -p "$fuzz_root/$target"
     start=$SECONDS

@@ -29,5 +29,6 @@ gp_fuzzer(fuzz_off fuzz_mesh.cpp gp_world GP_FUZZ_MESH_EXT=".off")
 gp_fuzzer(fuzz_ply fuzz_mesh.cpp gp_world GP_FUZZ_MESH_EXT=".ply")
 gp_fuzzer(fuzz_gltf fuzz_mesh.cpp gp_world GP_FUZZ_MESH_EXT=".gltf")
 gp_fuzzer(fuzz_glb fuzz_mesh.cpp gp_world GP_FUZZ_MESH_EXT=".glb")
-# The competence JSON loader (issue 7) gets its target when it exists.
+# The competence JSON loader (issue 7).
+gp_fuzzer(fuzz_competence competence_fuzz.cpp gp_behaviour)
 add_custom_target(fuzzers DEPENDS ${GP_FUZZERS})
