@@ -17,6 +17,7 @@ namespace gp {
 namespace {
 
 constexpr float kMinFixation = 0.2f;     // s: a fixation shorter than this is not judged
+constexpr float kMaxFixation = 0.5f;     // s: a longer look is judged in fixations of this length
 constexpr float kVirtualFixation = 0.3f; // s: the bearing interval when attention gating is off
 constexpr float kFadeOut = 0.3f;         // s: the walk layer fades out after arriving
 constexpr float kFadeIn = 0.2f;          // s: and in when walking starts
@@ -26,7 +27,14 @@ constexpr float kMissMargin = 0.1f;      // m: an imminent miss closer than body
 // A predicted miss closer than body + half-width + this fraction of walk_around_clearance is a
 // collision: the actor wants the room it would leave walking round (its personal space).
 constexpr float kPersonalSpace = 0.9f;
+// People keep more room from other people than from things (proxemics): the clearance is scaled
+// by this for a person obstacle, in the prediction and in the detour alike.
+constexpr float kPersonClearance = 1.5f;
+float clearanceFor(const PhysicalObject& o, double clearance) {
+  return static_cast<float>(clearance) * (*o.person.ptr() ? kPersonClearance : 1.0f);
+}
 constexpr float kPathLookahead = 12.0f;  // m: path vision looks this far ahead at most
+constexpr float kReportAgain = 1.0f;     // s: a collision confirmed again after this is reported again
 constexpr double kMonitorInterval = 0.8; // s: between the looks at an obstacle passed on
 constexpr double kMonitorMinDistance = 0.5;  // m: the looks end as the obstacle is passed
 
@@ -65,6 +73,20 @@ vision::OrientedBox boxAt(glm::vec3 position, const glm::quat& q, const Physical
 }
 
 bool obstacle(const PhysicalObject& o) { return *o.avoid.ptr() || *o.person.ptr(); }
+
+// The velocity the walking agents use for an object. A walking person's body sways from side to
+// side with every step (tenths of a m/s across its path), which over seconds of prediction is
+// more than a body width; what an onlooker extrapolates is the motion along its facing.
+glm::vec3 seenVelocity(const PhysicalObject& o) {
+  const glm::vec3 v = *o.velocity.ptr();
+  if (!*o.person.ptr()) return v;
+  const glm::vec3 f = *o.orientation.ptr() * glm::vec3(0, 0, 1);
+  const glm::vec3 fl(f.x, 0, f.z);
+  const float l = glm::length(fl);
+  if (l < 1e-5f) return v;
+  const glm::vec3 u = fl / l;
+  return u * glm::dot(v, u);
+}
 
 }  // namespace
 
@@ -227,7 +249,17 @@ void NavigationAgent::applyRequest(const WalkRequest& r, const FrameContext&) {
   activate();
 }
 
-glm::vec2 NavigationAgent::heading() const { return rotateYaw({0, 1}, walker_.body().yaw); }
+glm::vec2 NavigationAgent::heading() const {
+  // The direction of the path where the body is: the body's own yaw sways with each step by more
+  // than the collision test's "roughly the same bearing".
+  const KochanekBartelsSpline& s = walker_.path();
+  if (walker_.walking() && s.points().size() > 1) {
+    const glm::vec2 d = s.derivative(s.nearestParameter(walker_.body().p));
+    const float l = glm::length(d);
+    if (l > 1e-5f) return d / l;
+  }
+  return rotateYaw({0, 1}, walker_.body().yaw);
+}
 
 float NavigationAgent::walkSpeed() const {
   if (!walker_.walking()) return 0.0f;
@@ -285,10 +317,12 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext&) {
       if (!vision::inPeripheralVision(eye, gazeDirection(actor_), o.centre())) return;
       now.push_back(static_cast<int32_t>(o.index()));
       if (std::binary_search(inPath_.begin(), inPath_.end(), static_cast<int32_t>(o.index()))) return;
-      const float closing = speed - glm::dot(xz(*o.velocity.ptr()), fwd);
+      const float closing = speed - glm::dot(xz(seenVelocity(o)), fwd);
       const float ttc = closing > 1e-3f ? along / closing : 1e30f;
-      sendRequest(ttc < p.immediateTtc ? AttentionRequest::Immediate : AttentionRequest::Monitor, static_cast<int32_t>(o.index()),
-                  true);
+      // Something moving into the path captures attention at once; a still obstacle is monitored.
+      const bool approaching = glm::length(xz(seenVelocity(o))) >= kStillSpeed && closing > speed + kStillSpeed;
+      sendRequest(ttc < p.immediateTtc || approaching ? AttentionRequest::Immediate : AttentionRequest::Monitor,
+                  static_cast<int32_t>(o.index()), !approaching);
       sendRequest(AttentionRequest::Aware, static_cast<int32_t>(o.index()), false);
     });
   }
@@ -306,12 +340,11 @@ void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx)
   const uint32_t self = actor_.body().index();
   vision::CollisionParams cp;
   cp.sameAngleDeg = static_cast<float>(p.angleTol);
-  const float personal = std::max(kMissMargin, kPersonalSpace * static_cast<float>(p.clearance));
 
   // Judges object o between a start state and now; reports a confirmed collision.
   auto judge = [&](const PhysicalObject& o, const vision::ViewerState& start, glm::vec3 objStart, const glm::quat& oriStart) {
     const vision::ViewerState end{eye, headingDeg, vel};
-    const glm::vec3 ov = *o.velocity.ptr();
+    const glm::vec3 ov = seenVelocity(o);
     const vision::CollisionJudgement j =
         vision::judgeCollision(start, end, boxAt(objStart, oriStart, o), boxAt(*o.position.ptr(), *o.orientation.ptr(), o), ov, cp);
     if (!j.collision()) return;
@@ -322,7 +355,8 @@ void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx)
     const float vl = glm::length(v);
     const glm::vec2 across = vl > 1e-4f ? leftOf(v / vl) : leftOf(fwd);
     const Approach a = closestApproach(r, v);
-    if (a.distance > kBodyRadius + fp.halfWidthAlong(across) + personal) return;
+    const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(o, p.clearance));
+    if (a.distance > kBodyRadius + fp.halfWidthAlong(across) + room) return;
     passOn(static_cast<int32_t>(o.index()), std::max(ttc, 0.0f), false, p, ctx);
   };
 
@@ -336,11 +370,15 @@ void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx)
     }
     const PhysicalObject& o = world_.object(static_cast<uint32_t>(focus));
     if (fix_.object != focus) {
-      fix_ = Fixation{now, headingDeg, eye, vel, *o.position.ptr(), *o.velocity.ptr(), glm::normalize(*o.orientation.ptr()), focus};
+      fix_ = Fixation{now, headingDeg, eye, vel, *o.position.ptr(), seenVelocity(o), glm::normalize(*o.orientation.ptr()), focus};
       return;
     }
     if (!walker_.walking() || now - fix_.start < kMinFixation) return;
     judge(o, vision::ViewerState{fix_.eye, fix_.headingDeg, fix_.velocity}, fix_.objPosition, fix_.objOrientation);
+    // A long look is judged as a series of fixations: the bearing at the start of a look seconds
+    // ago says nothing about where the two are heading now.
+    if (now - fix_.start >= kMaxFixation)
+      fix_ = Fixation{now, headingDeg, eye, vel, *o.position.ptr(), seenVelocity(o), glm::normalize(*o.orientation.ptr()), focus};
     return;
   }
   // Gating off: every obstacle nearby, every frame, over a virtual fixation extrapolated back.
@@ -352,7 +390,7 @@ void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx)
   std::sort(scratch_.begin(), scratch_.end());
   for (uint32_t i : scratch_) {
     const PhysicalObject& o = world_.object(i);
-    const glm::vec3 ov = *o.velocity.ptr();
+    const glm::vec3 ov = seenVelocity(o);
     judge(o, vision::ViewerState{eye - vel * kVirtualFixation, headingDeg, vel}, *o.position.ptr() - ov * kVirtualFixation,
           *o.orientation.ptr());
   }
@@ -369,7 +407,7 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
     if (findThreat(static_cast<int32_t>(o.index()))) return;
     const Footprint fp = objectFootprint(o);
     const glm::vec2 r = fp.centre - b.p;
-    const glm::vec2 v = xz(*o.velocity.ptr()) - fwd * speed;
+    const glm::vec2 v = xz(seenVelocity(o)) - fwd * speed;
     const Approach a = closestApproach(r, v);
     if (glm::dot(r, fwd) <= 0 || a.time <= 0 || a.time > p.imminentTtc) return;
     const float vl = glm::length(v);
@@ -393,9 +431,14 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
 
 void NavigationAgent::passOn(int32_t object, float ttc, bool imminent, const Params& p, const FrameContext& ctx) {
   Threat* t = findThreat(object);
+  if (t && !imminent && static_cast<float>(ctx.time) - t->reported > kReportAgain) {
+    event(EventType::CollisionPredicted, object, ttc);  // confirmed again by a later fixation
+    t->reported = static_cast<float>(ctx.time);
+  }
   if (!t) {
     if (!imminent) event(EventType::CollisionPredicted, object, ttc);
     Threat n;
+    n.reported = static_cast<float>(ctx.time);
     n.object = object;
     n.since = static_cast<float>(ctx.time);
     n.imminent = imminent ? 1 : 0;
@@ -404,9 +447,13 @@ void NavigationAgent::passOn(int32_t object, float ttc, bool imminent, const Par
     sendRequest(AttentionRequest::Monitor, object, false);  // 6.4.3: keep an eye on it while passing
   }
   t->ttc = ttc;
-  const PhysicalObject& o = world_.object(static_cast<uint32_t>(object));
-  const glm::vec2 r = objectFootprint(o).centre - walker_.body().p;
-  t->kind = classifyCollision(heading(), r, xz(*o.velocity.ptr())) == CollisionKind::Frontal ? 0 : 1;
+  if (t->since == static_cast<float>(ctx.time) && t->action == 0) {
+    // Classified when first passed on, and kept: the actor's own detour turns its heading, which
+    // would otherwise make an oncoming walker look side-on half way round.
+    const PhysicalObject& o = world_.object(static_cast<uint32_t>(object));
+    const glm::vec2 r = objectFootprint(o).centre - walker_.body().p;
+    t->kind = classifyCollision(heading(), r, xz(seenVelocity(o))) == CollisionKind::Frontal ? 0 : 1;
+  }
   decide(*t, p, ctx);
 }
 
@@ -415,24 +462,43 @@ void NavigationAgent::walkAround(Threat& t, const Params& p) {
   const PlanarFrame b = walker_.body();
   const glm::vec2 fwd = heading();
   Footprint fp = objectFootprint(o);
-  const glm::vec2 ov = xz(*o.velocity.ptr());
-  // Where the two meet: the obstacle's footprint moved on to the time of closest approach.
+  const glm::vec2 ov = xz(seenVelocity(o));
+  // Where the two meet: the obstacle's footprint moved on along the heading to the time of closest
+  // approach. Its motion across the heading is not extrapolated: two walkers each aiming beside
+  // where the other is going end up chasing each other to the same side.
   const Approach a = closestApproach(fp.centre - b.p, ov - fwd * walkSpeed());
-  fp.centre += ov * std::min(a.time, 10.0f);
+  fp.centre += fwd * glm::dot(ov, fwd) * std::min(a.time, 10.0f);
+  if (t.side != 0) {
+    // Replanning: an obstacle now moving across towards the chosen side faster than the actor is
+    // (another walker who chose the same side) is passed behind instead - the later to turn yields.
+    glm::vec2 goal = b.p + fwd;
+    for (size_t i = 0; i < owners_.size(); ++i)
+      if (owners_[i] < 0) {
+        goal = walker_.destinations()[i];
+        break;
+      }
+    const glm::vec2 g = glm::length(goal - b.p) > 1e-3f ? glm::normalize(goal - b.p) : fwd;
+    const float theirs = glm::dot(ov, leftOf(g)), mine = glm::dot(fwd * walkSpeed(), leftOf(g));
+    if (theirs * static_cast<float>(t.side) > 0 && std::fabs(theirs) > std::fabs(mine) + kStillSpeed) t.side = -t.side;
+  }
   if (t.side == 0) {
     RandomStream rng = random("side");
     t.side = chooseSide(fwd, fp.centre - b.p, ov, static_cast<float>(p.rightBias), rng.uniform());
   }
-  const Detour d = detourPoints(b.p, fwd, fp, t.side, kBodyRadius, static_cast<float>(p.clearance));
+  const Detour d = detourPoints(b.p, fwd, fp, t.side, kBodyRadius, clearanceFor(o, p.clearance));
   // The new points replace this obstacle's old ones, ahead of the rest of the route.
   std::vector<glm::vec2> pts;
   std::vector<int32_t> own;
   const float sl = std::max(0.3f, cycle_->stepLength());
-  for (int i = 0; i < d.count; ++i)
-    if (glm::dot(d.points[static_cast<size_t>(i)] - b.p, fwd) > 0.5f * sl) {
-      pts.push_back(d.points[static_cast<size_t>(i)]);
-      own.push_back(t.object);
-    }
+  for (int i = 0; i < d.count; ++i) {
+    glm::vec2 q = d.points[static_cast<size_t>(i)];
+    // Seen late: a point nearer than a step moves on to a step ahead (a sharper turn, not none).
+    const float along = glm::dot(q - b.p, fwd);
+    if (along < sl) q += fwd * (sl - along);
+    if (!pts.empty() && glm::dot(q - pts.back(), fwd) < 0.5f * sl) continue;
+    pts.push_back(q);
+    own.push_back(t.object);
+  }
   const auto& cur = walker_.destinations();
   for (size_t i = 0; i < cur.size(); ++i)
     if (owners_[i] != t.object) {
@@ -474,14 +540,11 @@ void NavigationAgent::resumeWalk() {
 
 void NavigationAgent::decide(Threat& t, const Params& p, const FrameContext&) {
   const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
-  const bool moving = glm::length(xz(*o.velocity.ptr())) >= kStillSpeed;
+  const bool moving = glm::length(xz(seenVelocity(o))) >= kStillSpeed;
+  (void)moving;
   if (t.kind == 0) {
-    // Frontal. A moving obstacle met within a step is too close to get round: stop for it.
-    const float stepTime = cycle_->period() * 0.5f;
-    if (moving && t.ttc < stepTime) {
-      stopFor(t);
-      return;
-    }
+    // Frontal: walk around, however late (the detour then turns more sharply). Stopping for an
+    // oncoming walker would leave both standing face to face.
     if (t.action == 3) return;
     // (Step over, 6.4, would be tried here first for a low obstacle: step_over.h.)
     walkAround(t, p);
@@ -509,7 +572,7 @@ bool NavigationAgent::passed(const Threat& t, const Params&) const {
   const glm::vec2 r = fp.centre - b.p;
   const float along = glm::dot(r, fwd);
   if (along + fp.halfWidthAlong(fwd) < -kBodyRadius) return true;  // behind the actor
-  const glm::vec2 v = xz(*o.velocity.ptr()) - fwd * walkSpeed();
+  const glm::vec2 v = xz(seenVelocity(o)) - fwd * walkSpeed();
   const bool receding = glm::dot(r, v) > 0;
   const bool clearOfPath = std::fabs(glm::dot(r, left)) > fp.halfWidthAlong(left) + kBodyRadius + kCorridorMargin;
   if (t.kind == 1 && receding && clearOfPath) return true;  // crossed the path, or its TTC is negative
@@ -532,7 +595,7 @@ void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
     const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
     const Footprint fp = objectFootprint(o);
     const glm::vec2 r = fp.centre - walker_.body().p;
-    const glm::vec2 v = xz(*o.velocity.ptr()) - heading() * walkSpeed();
+    const glm::vec2 v = xz(seenVelocity(o)) - heading() * walkSpeed();
     const float dist = std::max(0.0f, glm::length(r) - fp.halfWidthAlong(glm::length(r) > 1e-4f ? r / glm::length(r) : heading()) - kBodyRadius);
     const float closing = glm::length(r) > 1e-4f ? -glm::dot(r, v) / glm::length(r) : 0.0f;
     t.ttc = closing > 1e-4f ? dist / closing : 1e30f;
@@ -541,8 +604,8 @@ void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
       const float vl = glm::length(v);
       const Approach a = closestApproach(r, v);
       const glm::vec2 across = vl > 1e-4f ? leftOf(v / vl) : leftOf(heading());
-      const float personal = std::max(kMissMargin, kPersonalSpace * static_cast<float>(p.clearance));
-      if (a.distance <= kBodyRadius + fp.halfWidthAlong(across) + personal) decide(t, p, ctx);
+      const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(o, p.clearance));
+      if (a.distance <= kBodyRadius + fp.halfWidthAlong(across) + room) decide(t, p, ctx);
     }
     ++i;
   }

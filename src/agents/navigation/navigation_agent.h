@@ -78,6 +78,7 @@ class NavigationAgent final : public Agent {
     int32_t side = 0;       // +1 left, -1 right, 0 not chosen
     int32_t imminent = 0;   // came by the imminent-in-path route
     int32_t announced = 0;  // bit 0 walk_around, 1 speed_up_for, 2 stop_for reported
+    float reported = 0;     // s, scene time of its last collision_predicted event
   };
   // The fixation the collision detector is timing (private state).
   struct Fixation {

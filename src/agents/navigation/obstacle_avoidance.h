@@ -18,7 +18,7 @@
 
 namespace gp {
 
-constexpr float kFrontalAngleDeg = 30.0f;  // deg: how close to head-on a moving obstacle counts as frontal
+constexpr float kFrontalAngleDeg = 45.0f;  // deg: how close to head-on a moving obstacle counts as frontal
 constexpr float kStillSpeed = 0.1f;        // m/s: an obstacle slower than this counts as still
 constexpr float kAlignedWidth = 0.05f;     // m: centres closer than this across the heading are "aligned"
 
