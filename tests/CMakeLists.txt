@@ -24,6 +24,11 @@ if(bench_srcs)
   add_executable(geppetto_bench ${bench_srcs})
   target_link_libraries(geppetto_bench PRIVATE gp_behaviour benchmark::benchmark_main)
   target_include_directories(geppetto_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TARGET gp_gui)
+    # The responsiveness benchmark drives the viewer's model (no window) in both compute modes.
+    target_link_libraries(geppetto_bench PRIVATE gp_gui)
+    target_compile_definitions(geppetto_bench PRIVATE GEPPETTO_HAVE_GUI_MODEL=1)
+  endif()
   # Smoke run: every benchmark once, so a broken benchmark fails the suite.
   add_test(NAME bench_smoke COMMAND geppetto_bench --benchmark_min_time=0 --benchmark_repetitions=1)
   set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "GEPPETTO_BENCH_SMOKE=1;GEPPETTO_SHARED=${CMAKE_SOURCE_DIR}/../shared")

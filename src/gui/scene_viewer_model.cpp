@@ -19,11 +19,41 @@ void disabledItem(const char* label, const char* why) {
 }
 }  // namespace
 
-SceneViewerModel::SceneViewerModel(Document& doc, DrawerFactory drawers, bool logEvents, double autosaveSeconds)
+SceneViewerModel::SceneViewerModel(Document& doc, DrawerFactory drawers, bool logEvents, double autosaveSeconds, bool threaded)
     : doc_(doc), drawers_(std::move(drawers)), log_(logEvents), autosave_(std::max(0.0, autosaveSeconds)) {
   if (!doc_.scene().actors.empty()) actor_ = doc_.scene().actors.front().id;
   recoveryPending_ = Document::hasRecovery(doc_.path());
   if (recoveryPending_ && log_) std::printf("recovery: %s\n", Document::recoveryPath(doc_.path()).c_str()), std::fflush(stdout);
+  if (threaded) {
+    // The worker draws the looked-at frame as soon as it is computed (and frames the UI asks
+    // for), under the simulation lock; the UI thread only copies the result.
+    bg_ = std::make_unique<BackgroundCompute>(doc_, [this](int frame) {
+      ensureDrawer();
+      Drawn d;
+      drawer_(frame, d.scene, d.cameras);
+      d.revision = doc_.revision();
+      keep(frame, std::move(d));
+    });
+  }
+}
+
+SceneViewerModel::~SceneViewerModel() { bg_.reset(); }  // the worker stops before the members go
+
+void SceneViewerModel::ensureDrawer() {
+  if (drawerGeneration_ != doc_.generation() || !drawer_) {
+    drawer_ = drawers_(doc_.sim());
+    drawerGeneration_ = doc_.generation();
+  }
+}
+
+void SceneViewerModel::keep(int frame, Drawn d) {
+  std::lock_guard<std::mutex> l(drawnM_);
+  drawn_[frame] = std::move(d);
+  // A few frames around the one looked at are enough: the rest are drawn again when needed.
+  while (drawn_.size() > 32) {
+    auto lo = drawn_.begin(), hi = std::prev(drawn_.end());
+    drawn_.erase(std::abs(lo->first - lookAt_) > std::abs(hi->first - lookAt_) ? lo : hi);
+  }
 }
 
 std::string SceneViewerModel::title() const {
@@ -32,7 +62,16 @@ std::string SceneViewerModel::title() const {
 }
 
 void SceneViewerModel::update(int currentFrame, double budgetSeconds) {
-  doc_.computeSlice(currentFrame, budgetSeconds);
+  if (bg_) {
+    lookAt_ = currentFrame;
+    bg_->lookAt(currentFrame);
+    // A menu or a drag reads the simulation every UI frame: park the worker meanwhile.
+    bg_->hold(menu_ != Menu::None || !dragObject_.empty() || recoveryPending_);
+  } else {
+    const auto t0 = std::chrono::steady_clock::now();
+    doc_.computeSlice(currentFrame, budgetSeconds);
+    maxWait_ = std::max(maxWait_, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
   if (autosave_ > 0 && !recoveryPending_) {
     const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
     guarded([&] {
@@ -58,7 +97,10 @@ void SceneViewerModel::recoveryPrompt() {
   ImGui::Text("A copy is in %s.", Document::recoveryPath(doc_.path()).c_str());
   if (ImGui::Button("Restore")) {
     recoveryPending_ = false;
-    guarded([&] { doc_.restoreRecovery(), logged("restored " + Document::recoveryPath(doc_.path())); });
+    guarded([&] {
+      auto lock = simLock();
+      doc_.restoreRecovery(), logged("restored " + Document::recoveryPath(doc_.path()));
+    });
     ImGui::CloseCurrentPopup();
   }
   layout("recovery_restore");
@@ -74,14 +116,47 @@ void SceneViewerModel::recoveryPrompt() {
 }
 
 void SceneViewerModel::buildFrame(int frame, render::RenderScene& scene, render::CameraTargets& cameras) {
-  if (drawerGeneration_ != doc_.generation() || !drawer_) {
-    drawer_ = drawers_(doc_.sim());
-    drawerGeneration_ = doc_.generation();
-  }
   // Only frames already computed are drawn (the first one is computed if need be), so drawing
   // never waits on the simulation.
-  const int ready = doc_.framesReady();
-  drawer_(ready > 0 ? std::min(frame, ready - 1) : 0, scene, cameras);
+  const int ready = framesReady();
+  const int f = ready > 0 ? std::min(frame, ready - 1) : 0;
+  if (!bg_) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ensureDrawer();
+    drawer_(f, scene, cameras);
+    maxWait_ = std::max(maxWait_, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  } else {
+    const auto t0 = std::chrono::steady_clock::now();
+    const uint64_t rev = doc_.revision();
+    bool have = false;
+    {
+      std::lock_guard<std::mutex> l(drawnM_);
+      auto it = drawn_.find(f);
+      if (it != drawn_.end() && it->second.revision == rev) shown_ = it->second, have = true;
+    }
+    if (!have && ready > 0) {
+      // The worker is between frames (or idle): draw it here; otherwise ask the worker for it and
+      // show the last picture meanwhile.
+      auto l = bg_->tryLock();
+      if (l.owns_lock() && f < doc_.framesReady()) {
+        ensureDrawer();
+        Drawn d;
+        drawer_(f, d.scene, d.cameras);
+        d.revision = rev;
+        shown_ = d;
+        keep(f, std::move(d));
+        have = true;
+      } else {
+        bg_->request(f);
+      }
+    }
+    maxWait_ = std::max(maxWait_, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (have) haveShown_ = true;
+    if (haveShown_) {
+      scene = shown_.scene;
+      cameras = shown_.cameras;
+    }
+  }
   // Destinations of the selected actor: small markers on the ground.
   for (const ActorDesc& a : doc_.scene().actors) {
     if (a.id != actor_) continue;
@@ -130,6 +205,7 @@ PhysicalObject* SceneViewerModel::objectOfPick(uint32_t pickId) const {
 void SceneViewerModel::onClick(int frame, int button, const std::optional<render::PickHit>& hit,
                                const std::optional<glm::vec3>& ground) {
   (void)button;
+  auto lock = simLock();
   if (!hit && ground && addingDestinations_ && !actor_.empty()) {
     guarded([&] {
       doc_.addDestination(actor_, *ground);
@@ -156,6 +232,7 @@ void SceneViewerModel::onClick(int frame, int button, const std::optional<render
 }
 
 bool SceneViewerModel::dragStart(int frame, const render::PickHit& hit) {
+  auto lock = simLock();
   PhysicalObject* o = objectOfPick(hit.pickId);
   if (!o) return false;
   dragObject_ = o->id();
@@ -167,6 +244,7 @@ bool SceneViewerModel::dragStart(int frame, const render::PickHit& hit) {
 void SceneViewerModel::dragTo(int frame, const glm::vec3& ground) {
   (void)frame;
   if (dragObject_.empty()) return;
+  auto lock = simLock();
   // The object keeps its offset from the ground point first grabbed (the cursor is usually on its
   // side or top, not on its foot), so it does not jump at the first move.
   if (!dragMoved_) {
@@ -182,6 +260,7 @@ void SceneViewerModel::dragTo(int frame, const glm::vec3& ground) {
 
 void SceneViewerModel::dragEnd(int frame) {
   (void)frame;
+  auto lock = simLock();
   if (dragMoved_) {
     const PhysicalObject* o = doc_.sim().world().find(dragObject_);
     const glm::vec3 p = o ? o->position.keys().at(dragFrame_)->value : glm::vec3(0);
@@ -209,6 +288,7 @@ void SceneViewerModel::request(int frame, RequestDesc r, const std::string& what
 
 void SceneViewerModel::drawMenus() {
   if (ImGui::BeginMenu("Edit")) {
+    auto lock = simLock();  // parks the UI only while the menu is open
     const std::string u = doc_.canUndo() ? "Undo " + doc_.undoLabel() : std::string("Undo");
     const std::string r = doc_.canRedo() ? "Redo " + doc_.redoLabel() : std::string("Redo");
     if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, doc_.canUndo())) doc_.undo(), logged("undo");
@@ -370,6 +450,15 @@ void SceneViewerModel::drawWindows(int currentFrame) {
     if (!recoveryPending_) menuFrames_ = 0;
     return;  // modal: nothing else until it is answered
   }
+  // Menus read comm values and every key edits: both under the simulation lock, with the
+  // timeline brought to the frame shown (the worker leaves it wherever it was computing).
+  std::unique_lock<std::mutex> lock;
+  const bool menuOpen = openPending_ || ImGui::IsPopupOpen("object_menu") || ImGui::IsPopupOpen("actor_menu");
+  if (menu_ != Menu::None && !menuOpen && !openPending_) menu_ = Menu::None;  // closed by a click outside
+  if (bg_ && (menuOpen || (!io.WantTextInput && io.KeyCtrl))) {
+    lock = simLock();
+    if (currentFrame < doc_.framesReady()) doc_.sim().timeline().goTo(currentFrame);
+  }
   if (!io.WantTextInput && io.KeyCtrl) {
     if (ImGui::IsKeyPressed('Z') && doc_.canUndo()) doc_.undo(), logged("undo");
     if (ImGui::IsKeyPressed('Y') && doc_.canRedo()) doc_.redo(), logged("redo");
@@ -397,7 +486,7 @@ void SceneViewerModel::drawWindows(int currentFrame) {
   ImGui::Begin("##status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs);
-  ImGui::Text("actor: %s   computed %d/%d%s", actor_.empty() ? "(none)" : actor_.c_str(), doc_.framesReady(),
+  ImGui::Text("actor: %s   computed %d/%d%s", actor_.empty() ? "(none)" : actor_.c_str(), framesReady(),
               doc_.scene().frames, addingDestinations_ ? "   click the ground to add destinations" : "");
   if (!status_.empty()) ImGui::TextUnformatted(status_.c_str());
   ImGui::End();

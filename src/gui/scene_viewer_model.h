@@ -7,9 +7,12 @@
 // on the selected object moves it on the ground at the current frame (a key); Ctrl+Z / Ctrl+Y undo
 // and redo; Ctrl+S saves. Every one of these is one Document call.
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 
+#include "agents/scene/background_compute.h"
 #include "agents/scene/document.h"
 #include "gui/viewer_model.h"
 
@@ -26,12 +29,17 @@ class SceneViewerModel : public ViewerModel {
   // Autosave: every `autosaveSeconds` (> 0; 0 turns it off) of wall time a dirty document is
   // copied to its recovery file (Document::autosave). If a recovery file exists when the model
   // is made (the last session died with unsaved work), the window first asks whether to restore it.
-  SceneViewerModel(Document& doc, DrawerFactory drawers, bool logEvents = false, double autosaveSeconds = 60);
+  // threaded: stale frames are computed on a worker (BackgroundCompute) and drawn from what it
+  // hands over, so the UI thread never waits for a frame's simulation; false: computed in slices
+  // of the UI frame's budget on the UI thread (Document::computeSlice).
+  SceneViewerModel(Document& doc, DrawerFactory drawers, bool logEvents = false, double autosaveSeconds = 60,
+                   bool threaded = true);
+  ~SceneViewerModel() override;
 
   std::string title() const override;
   int frameCount() const override { return doc_.scene().frames; }
   double framesPerSecond() const override { return doc_.scene().fps; }
-  int framesReady() const override { return doc_.framesReady(); }
+  int framesReady() const override { return bg_ ? bg_->framesReady() : doc_.framesReady(); }
   void update(int currentFrame, double budgetSeconds) override;
   void buildFrame(int frame, render::RenderScene& scene, render::CameraTargets& cameras) override;
   void drawMenus() override;
@@ -46,12 +54,26 @@ class SceneViewerModel : public ViewerModel {
   void closing() override;
 
   const std::string& selectedActor() const { return actor_; }
+  // Exclusive access to the simulation (an empty lock when not threaded). Tests and callers that
+  // read the Document's simulation while the window runs take it.
+  std::unique_lock<std::mutex> simLock() { return bg_ ? bg_->lock() : std::unique_lock<std::mutex>(); }
+  // The longest the UI thread waited for the simulation in one call of update/buildFrame, seconds,
+  // since the last reset (what the responsiveness benchmark reads).
+  double maxUiWait() const { return maxWait_; }
+  void resetUiWait() { maxWait_ = 0; }
 
  private:
   enum class Menu { None, Object, Actor };
   PhysicalObject* objectOfPick(uint32_t pickId) const;
   void objectMenu(int frame);
   void recoveryPrompt();
+  void ensureDrawer();  // under the simulation lock
+  struct Drawn {
+    render::RenderScene scene;
+    render::CameraTargets cameras;
+    uint64_t revision = 0;
+  };
+  void keep(int frame, Drawn d);  // into the hand-over cache (any thread)
   void actorMenu(int frame);
   void paramSliders(CommBundle& bundle, int frame, const char* group);
   bool attentionWired() const;
@@ -80,6 +102,15 @@ class SceneViewerModel : public ViewerModel {
   std::string status_;        // last edit or error, shown in the status window
   double autosave_;           // s, 0: off
   bool recoveryPending_ = false;  // a recovery copy waits for the animator's answer
+  double maxWait_ = 0;            // s
+  // Frames the worker drew (hook) or the UI drew itself, by frame; the last one shown stands in
+  // while the frame asked for is not ready.
+  std::mutex drawnM_;
+  std::map<int, Drawn> drawn_;
+  int lookAt_ = 0;
+  Drawn shown_;
+  bool haveShown_ = false;
+  std::unique_ptr<BackgroundCompute> bg_;  // last: its worker uses the members above
 };
 
 }  // namespace gp::gui

@@ -1,20 +1,34 @@
 // The authoring window's responsiveness (issue 8): the longest time the UI thread waits on the
 // simulation in one UI frame while an edit's stale frames are recomputed in a 100-actor scene.
-// The viewer calls SceneViewerModel::update -> Document::computeSlice(frame, budget) once per UI
-// frame with an 8 ms budget; here the same call is timed without a window (rendering time under
-// software GL is measured separately by the render benchmarks). Counters:
-//   max_wait_ms   the longest single update() call (the target is < 5 ms with a 4 ms budget)
-//   mean_wait_ms  its mean
-//   frame_ms      the mean simulation time of one recomputed frame
-//   ui_frames     update() calls until every stale frame was recomputed
+// Two variants of the real viewer model (SceneViewerModel, no window), side by side in one run:
+//   sliced     update() computes stale frames on the UI thread within a 4 ms budget per UI frame
+//              (Document::computeSlice): at least one whole frame per UI frame;
+//   threaded   a worker computes them (BackgroundCompute) and draws the looked-at frame; the UI
+//              thread only copies what it hands over (or draws a computed frame itself when the
+//              worker is between frames).
+// Each UI frame calls update() and buildFrame() as the window does, at most 60 per second; the
+// drawer stands in for the renderer's scene building by reading every actor's pose comm (the
+// real one also poses the mannequins' meshes). Rendering under software GL is timed by the render
+// benchmarks, not here. Counters:
+//   max_wait_ms   the longest single UI frame's update() + buildFrame() (target < 5 ms)
+//   mean_wait_ms  their mean
+//   ui_frames     UI frames until every stale frame was recomputed
+//   stale_shown   UI frames that showed an older picture while the frame looked at was not ready
 // GEPPETTO_BENCH_SMOKE=1 (the bench_smoke test) shortens the scene.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <thread>
 
+#include "agents/body/pose_layer.h"
 #include "agents/scene/document.h"
+#include "mannequin/body_pose.h"
+#include <glm/gtc/matrix_transform.hpp>
+#ifdef GEPPETTO_HAVE_GUI_MODEL
+#include "gui/scene_viewer_model.h"
+#endif
 
 namespace gp {
 namespace {
@@ -41,36 +55,62 @@ SceneDescription crowd(int actors, int frames) {
   return s;
 }
 
+#ifdef GEPPETTO_HAVE_GUI_MODEL
+// Reads what a renderer reads: every actor's pose at the frame.
+gui::DrawerFactory standInDrawer() {
+  return [](Simulation& sim) -> gui::FrameDrawer {
+    return [&sim](int frame, render::RenderScene& scene, render::CameraTargets&) {
+      sim.timeline().goTo(frame);
+      scene.items.clear();
+      for (const auto& a : sim.actors()) {
+        const BodyPose& p = *a->bundle().child("body").get<BodyPose>("pose").ptr();
+        render::DrawItem it;
+        it.model = glm::translate(glm::mat4(1.0f), p.root.translation);
+        scene.items.push_back(it);
+      }
+    };
+  };
+}
+
 void BM_UiWaitWhileRecomputing(benchmark::State& st) {
-  const double budget = static_cast<double>(st.range(0)) / 1000.0;  // s per UI frame
+  const bool threaded = st.range(0) != 0;
   const bool smoke = std::getenv("GEPPETTO_BENCH_SMOKE") != nullptr;
-  Document doc(crowd(100, smoke ? 40 : 250));
+  Document doc(crowd(100, smoke ? 30 : 250));
   const int n = doc.scene().frames;
   while (doc.framesReady() < n) doc.computeSlice(0, 1.0);
+  gui::SceneViewerModel model(doc, standInDrawer(), false, 0, threaded);
   using Clock = std::chrono::steady_clock;
-  double maxWait = 0, sumWait = 0, simSeconds = 0;
-  long calls = 0, frames = 0;
+  double maxWait = 0, sumWait = 0;
+  long uiFrames = 0, stale = 0;
   int k = 0;
+  render::RenderScene scene;
+  render::CameraTargets cams;
   for (auto _ : st) {
-    // The animator drags a crate at frame 5 while looking at frame 5: frames 5.. are stale.
-    doc.moveObject("crate3", 5, glm::vec3(float(k++ % 7), 0, 2), true);
-    while (doc.framesReady() < n) {
+    {
+      // The animator drags a crate at frame 5 while looking at frame 5: frames 5.. are stale.
+      auto l = model.simLock();
+      doc.moveObject("crate3", 5, glm::vec3(float(k++ % 7), 0, 2), true);
+    }
+    while (model.framesReady() < n) {
       const auto t0 = Clock::now();
-      const int computed = doc.computeSlice(5, budget);
+      model.update(5, 0.004);
+      model.buildFrame(5, scene, cams);
       const double w = std::chrono::duration<double>(Clock::now() - t0).count();
       maxWait = std::max(maxWait, w);
       sumWait += w;
-      simSeconds += w;
-      frames += computed;
-      ++calls;
+      ++uiFrames;
+      if (model.framesReady() <= 5) ++stale;
+      std::this_thread::sleep_until(t0 + std::chrono::microseconds(16667));
     }
   }
   st.counters["max_wait_ms"] = maxWait * 1e3;
-  st.counters["mean_wait_ms"] = calls ? sumWait / calls * 1e3 : 0;
-  st.counters["frame_ms"] = frames ? simSeconds / frames * 1e3 : 0;
-  st.counters["ui_frames"] = static_cast<double>(calls) / std::max<int64_t>(1, st.iterations());
+  st.counters["mean_wait_ms"] = uiFrames ? sumWait / uiFrames * 1e3 : 0;
+  st.counters["ui_frames"] = static_cast<double>(uiFrames) / std::max<int64_t>(1, st.iterations());
+  st.counters["stale_shown"] = static_cast<double>(stale) / std::max<int64_t>(1, st.iterations());
+  st.SetLabel(threaded ? "threaded" : "sliced");
 }
-BENCHMARK(BM_UiWaitWhileRecomputing)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_UiWaitWhileRecomputing)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+#endif
 
 }  // namespace
 }  // namespace gp
