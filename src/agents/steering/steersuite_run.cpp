@@ -1,0 +1,154 @@
+#include "agents/steering/steersuite_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ostream>
+
+#include "agents/scene/simulation.h"
+#include "comms/error.h"
+#include "world/scene_params.h"
+
+namespace gp::steersuite {
+
+bool goalTarget(const Goal& g, glm::vec2& target) {
+  if (g.type != Goal::SeekStaticTarget && g.type != Goal::FleeStaticTarget && g.type != Goal::SeekAxisAlignedBoxRegion)
+    return false;
+  target = {g.targetLocation.x, g.targetLocation.z};
+  return true;
+}
+
+namespace {
+
+bool goalReached(const Goal& g, glm::vec2 p, float radius) {
+  glm::vec2 t;
+  if (!goalTarget(g, t)) return true;  // nothing to walk to
+  if (glm::length(p - t) <= radius) return true;
+  if (g.type == Goal::SeekAxisAlignedBoxRegion && g.hasGoalRegion) {
+    const Bounds& b = g.goalRegion;
+    return p.x >= b.xmin && p.x <= b.xmax && p.y >= b.zmin && p.y <= b.zmax;
+  }
+  return false;
+}
+
+double paramDefault(std::string_view name) {
+  const ParamSpec* s = findParam(walkingParams(), name);
+  return s ? s->def : 0.0;
+}
+
+}  // namespace
+
+RunResult runTestCase(const ExpandedCase& c, const RunOptions& o) {
+  RunResult res;
+  ConvertOptions co;
+  if (o.seed) co.seed = *o.seed;
+  res.converted = convertToScene(c, co);
+  ConvertedCase& cc = res.converted;
+  SceneDescription& scene = cc.scene;
+  const size_t n = cc.actors.size();
+  const double clearance = paramDefault("walk_around_clearance");
+  for (size_t i = 0; i < n; ++i) {
+    ActorDesc& d = scene.actors[i];
+    const double r = cc.actors[i].radius;
+    if (o.steering == Steering::Attention) {
+      d.walking["walk_around_clearance"] = std::clamp(clearance + 2.0 * (r - kBodyRadius), 0.0, 10.0);
+    } else {
+      d.attention["perception_radius"] = 0.1;
+    }
+  }
+  res.timeLimit = cc.timeLimit;
+
+  SimulationOptions so;
+  so.seed = o.seed;
+  so.cacheBudgetBytes = 64u << 20;  // a forward run never goes back: keep the cache small
+  Simulation sim(scene, so);
+  DetourSteering* detour = nullptr;
+  if (o.steering == Steering::Detour) {
+    std::vector<DetourActorSpec> specs;
+    for (size_t i = 0; i < n; ++i) {
+      DetourActorSpec s;
+      s.actor = sim.actors()[i].get();
+      for (const Goal& g : cc.actors[i].goals) {
+        glm::vec2 t;
+        if (goalTarget(g, t)) s.goals.push_back(t);
+      }
+      s.radius = cc.actors[i].radius;
+      float speed = 0;
+      for (float v : cc.actors[i].desiredSpeeds) speed = std::max(speed, v);
+      s.maxSpeed = speed > 0 ? speed : 1.3f;
+      if (s.goals.empty()) continue;  // nothing to steer to
+      specs.push_back(std::move(s));
+    }
+    detour = &sim.timeline().add<DetourSteering>(sim.world(), std::move(specs), o.detour);
+  }
+
+  Trajectories tr;
+  tr.dt = 1.0 / scene.fps;
+  for (const SteerActorInfo& a : cc.actors) tr.radii.push_back(a.radius);
+  std::vector<int> goal(n, 0);
+  std::vector<int> finishFrame(n, -1);
+  auto positions = [&] {
+    std::vector<glm::vec2> p(n);
+    for (size_t i = 0; i < n; ++i) {
+      const glm::vec3 b = *sim.actors()[i]->body().position.ptr();
+      p[i] = {b.x, b.z};
+    }
+    return p;
+  };
+  auto record = [&] {
+    if (o.dump) *o.dump << sim.frameRecord().dump() << '\n';
+  };
+  int last = scene.frames - 1;
+  if (o.maxSeconds > 0) last = std::min(last, static_cast<int>(std::ceil(o.maxSeconds * scene.fps)));
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.timeline().goTo(0);
+  record();
+  tr.frames.push_back(positions());
+  tr.enabled.push_back(std::vector<bool>(n, true));
+  int f = 0;
+  size_t active = n;
+  while (f < last && active > 0) {
+    ++f;
+    sim.timeline().goTo(f);
+    record();
+    std::vector<glm::vec2> p = positions();
+    std::vector<bool> en(n);
+    for (size_t i = 0; i < n; ++i) {
+      if (finishFrame[i] < 0) {
+        const auto& goals = cc.actors[i].goals;
+        while (goal[i] < static_cast<int>(goals.size()) && goalReached(goals[static_cast<size_t>(goal[i])], p[i], cc.actors[i].radius))
+          ++goal[i];
+        if (goal[i] >= static_cast<int>(goals.size())) {
+          finishFrame[i] = f;
+          --active;
+        }
+      }
+      en[i] = finishFrame[i] < 0;
+    }
+    tr.frames.push_back(std::move(p));
+    tr.enabled.push_back(std::move(en));
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  res.frames = f;
+  res.simulatedSeconds = f / scene.fps;
+  res.stoppedEarly = active > 0 && f < scene.frames - 1;
+  res.wallSeconds = std::chrono::duration<double>(t1 - t0).count();
+  res.microsPerActorFrame = n && f ? 1e6 * res.wallSeconds / (static_cast<double>(n) * (f + 1)) : 0;
+  if (detour) res.navPolygons = detour->navPolygons();
+
+  res.metrics = computeMetrics(tr, c.obstacles);
+  for (size_t i = 0; i < n; ++i) {
+    AgentResult a;
+    a.id = cc.actors[i].id;
+    a.goals = static_cast<int>(cc.actors[i].goals.size());
+    a.goalsReached = goal[i];
+    a.reached = finishFrame[i] >= 0;
+    a.finishTime = a.reached ? finishFrame[i] / scene.fps : 0;
+    a.metrics = res.metrics.agents[i];
+    res.reached += a.reached;
+    res.agents.push_back(std::move(a));
+  }
+  return res;
+}
+
+}  // namespace gp::steersuite
