@@ -234,6 +234,7 @@ class Reader {
   ActorDesc actor(const json& j, const std::string& path) const;
   RequestDesc request(const json& j, const std::string& path) const;
   PlayDesc play(const json& j, const std::string& path) const;
+  WalkToDesc walkTo(const json& j, const std::string& path) const;
   CompetenceInvocationDesc competence(const json& j, const std::string& path) const;
   CameraDesc camera(const json& j, const std::string& path) const;
 
@@ -425,6 +426,18 @@ PlayDesc Reader::play(const json& j, const std::string& path) const {
   return p;
 }
 
+WalkToDesc Reader::walkTo(const json& j, const std::string& path) const {
+  keys(j, path, {"time", "object", "position", "face_yaw"});
+  WalkToDesc w;
+  if (auto it = j.find("time"); it != j.end()) w.time = time(*it, join(path, "time"));
+  const auto o = j.find("object"), p = j.find("position");
+  if ((o == j.end()) == (p == j.end())) fail(path, "give exactly one of \"object\" (an id) and \"position\" ([x, y, z])");
+  if (o != j.end()) w.object = name(*o, join(path, "object"));
+  else w.position = vec3(*p, join(path, "position"));
+  if (auto it = j.find("face_yaw"); it != j.end()) w.face_yaw = angle(*it, join(path, "face_yaw"));
+  return w;
+}
+
 CompetenceInvocationDesc Reader::competence(const json& j, const std::string& path) const {
   keys(j, path, {"time", "file", "contacts"});
   CompetenceInvocationDesc c;
@@ -455,7 +468,7 @@ CompetenceInvocationDesc Reader::competence(const json& j, const std::string& pa
 
 ActorDesc Reader::actor(const json& j, const std::string& path) const {
   keys(j, path, {"id", "position", "yaw", "walk", "destinations", "attention", "walking", "features",
-                 "substitute_features", "requests", "play", "competences"});
+                 "substitute_features", "requests", "play", "competences", "walks"});
   ActorDesc a;
   a.id = name(required(j, path, "id"), join(path, "id"));
   if (auto it = j.find("position"); it != j.end()) a.position = vec3(*it, join(path, "position"));
@@ -498,6 +511,7 @@ ActorDesc Reader::actor(const json& j, const std::string& path) const {
   list("requests", a.requests, &Reader::request);
   list("play", a.play, &Reader::play);
   list("competences", a.competences, &Reader::competence);
+  list("walks", a.walks, &Reader::walkTo);
   return a;
 }
 
@@ -581,6 +595,8 @@ SceneDescription Reader::scene(const json& doc) {
     for (size_t i = 0; i < a.competences.size(); ++i)
       for (const auto& [contact, arg] : a.competences[i].contacts)
         if (auto* id = std::get_if<std::string>(&arg)) ref(*id, at(ap + ".competences", i) + ".contacts." + contact);
+    for (size_t i = 0; i < a.walks.size(); ++i)
+      if (!a.walks[i].object.empty()) ref(a.walks[i].object, at(ap + ".walks", i) + ".object");
   }
   return s;
 }
@@ -802,6 +818,17 @@ json sceneToJson(const SceneDescription& s) {
       play.push_back(pj);
     }
     j["play"] = play;
+    if (!a.walks.empty()) {
+      json walks = json::array();
+      for (const auto& w : a.walks) {
+        json wj = {{"time", w.time}};
+        if (!w.object.empty()) wj["object"] = w.object;
+        else wj["position"] = vecJson(w.position);
+        if (w.face_yaw) wj["face_yaw"] = *w.face_yaw;
+        walks.push_back(wj);
+      }
+      j["walks"] = walks;
+    }
     json comps = json::array();
     for (const auto& c : a.competences) {
       json contacts = json::object();

@@ -104,6 +104,16 @@ struct CompetenceInvocationDesc {
   std::map<std::string, ContactArgDesc> contacts;   // contact name -> argument; a contact left out uses its original position
 };
 
+// A "walk to" command (the GUI's menu item, or written by hand): at `time` the actor walks to an
+// object (where it is at that time) or to a floor point, replacing the rest of its path.
+struct WalkToDesc {
+  double time = 0;                 // s, in [0, scene length]
+  std::string object;              // id of an object or actor; empty: `position`
+  glm::vec3 position{0.0f};        // m, world floor point (y ignored); when `object` is empty
+  std::optional<double> face_yaw;  // deg, heading to turn to on arrival, in [-360, 360]; absent: as it arrives
+  bool operator==(const WalkToDesc&) const = default;
+};
+
 struct ActorDesc {
   std::string id;                              // shares the id space with objects
   glm::vec3 position{0.0f};                    // m, the point between the feet on the ground
@@ -119,6 +129,7 @@ struct ActorDesc {
   std::vector<RequestDesc> requests;
   std::vector<PlayDesc> play;
   std::vector<CompetenceInvocationDesc> competences;
+  std::vector<WalkToDesc> walks;  // "walk to" commands, in time order or not
 };
 
 // A fixed camera. Follow and face cameras are chosen by name at the command line instead.

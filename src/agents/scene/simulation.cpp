@@ -7,6 +7,7 @@
 #include "agents/body/mannequin_agent.h"
 #include "agents/navigation/navigation_agent.h"
 #include "agents/scene/bump_detector.h"
+#include "agents/scene/scene_walks.h"
 #include "world/mesh.h"
 
 namespace gp {
@@ -112,6 +113,8 @@ Simulation::Simulation(const SceneDescription& scene, const SimulationOptions& o
     addAttentionAgents(*timeline_, a, *world_, *events_, d);
     // [navigation] the walk generator and the reactive walking agents for `a` (before the mannequin)
     addNavigationAgent(*timeline_, a, *world_, *events_, scene, d);
+    // [walks] the scene's "walk to" commands, sent to the navigation agent at their times
+    addSceneWalks(*timeline_, a, *world_, d);
     // [mannequin] the mannequin agent for `a`
     addMannequinAgent(*timeline_, a, scene, d);
     timeline_->add<BumpDetector>(a, *world_, *events_);
