@@ -32,6 +32,16 @@
 // leg) wherever the clip's foot is lower than the clearance profile: the obstacle's top plus the
 // clearance while any part of the foot is over the obstacle (plus `overhang` either side), eased
 // from and to the floor between lift-off, the obstacle and the landing.
+//
+// Use from the navigation agent, per actor:
+//   1. on a frontal collision with obstacle o:  d = decideStepOver(StepObstacle::fromObject(o),
+//      heading, legLength, params, stream.uniform());  if d.stepOver: planner.begin(obstacle, gen)
+//      (else walk around it). Without the feature "step_over" the object's feature is 0.
+//   2. every frame:  gen.advance(dt, frame);  u = planner.update(gen, frame, wanted);  where
+//      `wanted` is what nav would otherwise set (speed-ups); while active, don't setTransforms.
+//   3. events (u.events): Planned -> immediate + monitor gaze requests for o (6.4.3);
+//      LeadCrossing -> purge requests for o; Done -> back to normal; Aborted -> too late to step
+//      over: walk around or stop (never ignore it). u.phase is the state to show/dump.
 #include <string>
 #include <vector>
 
