@@ -72,7 +72,7 @@ StepOverRun run(const WalkCycle& cycle, const Box& box, float startZ, float begi
       planner.begin(box.obstacle(), g);
       begun = true;
     }
-    const StepOverUpdate u = planner.update(g, f);
+    const StepOverUpdate u = planner.update(g, f, 1.0f / fps);
     for (const auto& e : u.events) {
       r.events.push_back(e);
       r.eventFrame.push_back(i);

@@ -193,7 +193,7 @@ float StepOverPlanner::peakFraction(const WalkCycle& c, int foot, float spatial)
   return std::clamp(0.5f * (lo + hi), 0.05f, 0.95f);
 }
 
-void StepOverPlanner::startCrossing(const WalkGenerator& g, int foot, float from, float to, float clearance) {
+void StepOverPlanner::startCrossing(const WalkGenerator& g, int foot, float from, float to, float clearance, float dt) {
   const WalkCycle& c = g.cycle();
   const float k = legScale(c.skeleton());
   crossingFoot_ = foot;
@@ -203,13 +203,46 @@ void StepOverPlanner::startCrossing(const WalkGenerator& g, int foot, float from
   const float xc = 0.5f * (near_ + far_);
   const float spatial = std::clamp((xc - swingFrom_) / std::max(1e-3f, swingTo_ - swingFrom_), 0.0f, 1.0f);
   peak_ = peakFraction(c, foot, spatial);
+  const float tip0 = swingFrom_ + halfFoot(k);
+  const float band = (near_ - p_.overhang - tip0) / std::max(1e-3f, swingTo_ - swingFrom_);
+  uBand_ = std::max(0.05f, peakFraction(c, foot, std::clamp(band, 0.0f, 1.0f)));
+  // Better: play the step on a copy of the generator (the lift changes no horizontal motion) and
+  // read when the foot reaches the obstacle and when its centre passes the middle.
+  if (std::isfinite(dt) && dt > 0) {
+    WalkGenerator sim = g;
+    const float per = std::max(1e-3f, c.stepPeriod(foot));
+    const float du = dt * g.transforms().speedModifier / per;
+    bool reached = false, centred = false;
+    for (int i = 1; i <= 600; ++i) {
+      WalkFrame f;
+      sim.advance(dt, f);
+      if (f.landed >= 0 || !f.walking) break;
+      const auto world = forwardKinematics(c.skeleton(), f.pose, f.root);
+      glm::vec3 q[5];
+      footSolePoints(c.skeleton(), world, foot, q);
+      float xmax = -1e9f;
+      for (const auto& v : q) xmax = std::max(xmax, x({v.x, v.z}));
+      const float centre = 0.5f * (x({q[0].x, q[0].z}) + x({q[4].x, q[4].z}));
+      if (!reached && xmax >= near_ - p_.overhang) {
+        reached = true;
+        uBand_ = std::max(0.05f, static_cast<float>(i) * du);
+      }
+      if (!centred && centre >= xc) {
+        centred = true;
+        peak_ = std::clamp(static_cast<float>(i) * du, 0.05f, 0.95f);
+      }
+      if (reached && centred) break;
+    }
+  }
   float natural = 0.0f;
   const float s0 = c.swingStart(foot), dur = c.swingDuration(foot);
   for (int i = 0; i <= 20; ++i) natural = std::max(natural, c.foot(foot, s0 + dur * static_cast<float>(i) / 20.0f).sole - c.floorY());
   height_ = natural > 1e-3f ? std::clamp((top_ + clearance) / natural, 1.0f, 3.0f) : 1.0f;
+  uExit_ = -1.0f;
+  swingTime_ = 0.0f;
 }
 
-void StepOverPlanner::stepStart(const WalkGenerator& g, StepOverUpdate& u) {
+void StepOverPlanner::stepStart(const WalkGenerator& g, StepOverUpdate& u, float dt) {
   const WalkCycle& c = g.cycle();
   const float sn = std::max(0.05f, c.stepLength());
   const float k = legScale(c.skeleton());
@@ -261,14 +294,14 @@ void StepOverPlanner::stepStart(const WalkGenerator& g, StepOverUpdate& u) {
     case 2:  // the lead foot crosses now
       leadLandAt_ = P;
       extent_ = std::clamp((plan_.trailLand - P) / sn, 0.2f, 2.0f);
-      startCrossing(g, swing, leadAt_, P, p_.leadClearance);
+      startCrossing(g, swing, leadAt_, P, p_.leadClearance, dt);
       phase_ = StepOverPhase::Crossing;
       stage_ = 3;
       u.events.push_back({StepOverEvent::LeadCrossing, swing, 0.0f, {}});
       return;
     case 3:  // the trail foot crosses now
       extent_ = -1.0f;
-      startCrossing(g, swing, trailAt_, P, p_.trailClearance);
+      startCrossing(g, swing, trailAt_, P, p_.trailClearance, dt);
       stage_ = 4;
       u.events.push_back({StepOverEvent::TrailCrossing, swing, 0.0f, {}});
       return;
@@ -281,7 +314,7 @@ void StepOverPlanner::stepStart(const WalkGenerator& g, StepOverUpdate& u) {
   }
 }
 
-void StepOverPlanner::applyLift(const WalkGenerator& g, WalkFrame& f, StepOverUpdate& u) const {
+void StepOverPlanner::applyLift(const WalkGenerator& g, WalkFrame& f, StepOverUpdate& u) {
   if (crossingFoot_ < 0 || !f.walking || 1 - f.planted != crossingFoot_) return;
   const Skeleton& s = g.cycle().skeleton();
   const float k = legScale(s);
@@ -297,15 +330,17 @@ void StepOverPlanner::applyLift(const WalkGenerator& g, WalkFrame& f, StepOverUp
   }
   const float lo = near_ - p_.overhang, hi = far_ + p_.overhang, H = top_ + clearance_;
   const float hf = halfFoot(k);
+  const float uNow = std::clamp(swingTime_ / std::max(1e-3f, g.cycle().stepPeriod(crossingFoot_)), 0.0f, 1.0f);
   float req;
   if (xmax >= lo && xmin <= hi) {
     req = H;
   } else if (xmax < lo) {
     const float x0 = swingFrom_ + hf;  // the tip at lift-off
-    req = H * smooth((xmax - x0) / std::max(1e-3f, lo - x0));
+    req = H * std::max(smooth((xmax - x0) / std::max(1e-3f, lo - x0)), smooth(uNow / uBand_));
   } else {
-    const float x1 = swingTo_ - hf;  // the heel at landing
-    req = H * (1.0f - smooth((xmin - hi) / std::max(1e-3f, x1 - hi)));
+    // Past the far side: nothing is under the foot, so it comes down over the time left.
+    if (uExit_ < 0) uExit_ = uNow;
+    req = H * (1.0f - smooth((uNow - uExit_) / std::max(0.02f, 1.0f - uExit_)));
   }
   const float dy = req - ymin;
   if (!(dy > 1e-4f)) return;
@@ -317,7 +352,7 @@ void StepOverPlanner::applyLift(const WalkGenerator& g, WalkFrame& f, StepOverUp
   u.lifted = true;
 }
 
-StepOverUpdate StepOverPlanner::update(WalkGenerator& g, WalkFrame& f, const WalkTransforms& base) {
+StepOverUpdate StepOverPlanner::update(WalkGenerator& g, WalkFrame& f, float dt, const WalkTransforms& base) {
   StepOverUpdate u;
   u.transforms = base.clamped();
   if (!active()) {
@@ -331,7 +366,9 @@ StepOverUpdate StepOverPlanner::update(WalkGenerator& g, WalkFrame& f, const Wal
   }
   const bool start = begun_ || f.landed >= 0;
   begun_ = false;
-  if (start) stepStart(g, u);
+  // Cycle time into the current step (the generator plays dt x speed modifier of its cycle).
+  if (std::isfinite(dt) && dt > 0) swingTime_ += dt * g.transforms().speedModifier;
+  if (start) stepStart(g, u, dt);
   if (!active()) {  // done or aborted in this call
     pendingRestore_ = false;
     g.setTransforms(u.transforms);

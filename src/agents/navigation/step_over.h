@@ -30,14 +30,16 @@
 // a foot 35 cm (lead) or 70 cm (trail) above the floor over a whole 15 cm deep box. The planner
 // therefore also raises the crossing foot in the output frame (liftSwingFoot, two-bone IK on that
 // leg) wherever the clip's foot is lower than the clearance profile: the obstacle's top plus the
-// clearance while any part of the foot is over the obstacle (plus `overhang` either side), eased
-// from and to the floor between lift-off, the obstacle and the landing.
+// clearance while any part of the foot is over the obstacle (plus `overhang` either side); before
+// that it rises with smoothstep over the time (and the distance) from lift-off to reaching the
+// obstacle, after it comes down over the time left to the landing, so the foot neither jumps nor
+// comes down on the obstacle.
 //
 // Use from the navigation agent, per actor:
 //   1. on a frontal collision with obstacle o:  d = decideStepOver(StepObstacle::fromObject(o),
 //      heading, legLength, params, stream.uniform());  if d.stepOver: planner.begin(obstacle, gen)
 //      (else walk around it). Without the feature "step_over" the object's feature is 0.
-//   2. every frame:  gen.advance(dt, frame);  u = planner.update(gen, frame, wanted);  where
+//   2. every frame:  gen.advance(dt, frame);  u = planner.update(gen, frame, dt, wanted);  where
 //      `wanted` is what nav would otherwise set (speed-ups); while active, don't setTransforms.
 //   3. events (u.events): Planned -> immediate + monitor gaze requests for o (6.4.3);
 //      LeadCrossing -> purge requests for o; Done -> back to normal; Aborted -> too late to step
@@ -59,7 +61,7 @@ struct StepOverParams {
   float trailClearance = 0.5f;   // m, trail sole above the obstacle's top, 0..1, default 0.5
   float leadCross = 0.8f;        // fraction of the lead stride at which it crosses, 0.05..0.95, default 0.8
   float trailCross = 0.35f;      // fraction of the trail stride at which it crosses, 0.05..0.95, default 0.35
-  float landingGap = 0.08f;      // m, lead heel beyond the far face at landing, 0..0.5, default 0.08
+  float landingGap = 0.15f;      // m, lead heel beyond the far face at landing, 0..0.5, default 0.15
   float overhang = 0.03f;        // m, the clearance holds this far either side of the obstacle, 0..0.2, default 0.03
   float maxStrideSteps = 2.6f;   // longest crossing stride in normal step lengths, 2..3.5, default 2.6
   StepOverParams clamped() const;  // ranges applied; non-finite values become the defaults
@@ -130,11 +132,12 @@ class StepOverPlanner {
                                phase_ == StepOverPhase::Crossing; }
   int leadFoot() const { return lead_; }
 
-  // Call right after every g.advance(dt, frame). While active it sets the generator's transforms
-  // (base with extent length, extent height and peak replaced; base.speedModifier passes through),
-  // re-evaluates the frame when a landing changed them and raises the crossing foot in `frame`.
-  // While active, pass the transforms you want as `base` rather than calling setTransforms.
-  StepOverUpdate update(WalkGenerator& g, WalkFrame& frame, const WalkTransforms& base = {});
+  // Call right after every g.advance(dt, frame), with the same dt (s). While active it sets the
+  // generator's transforms (base with extent length, extent height and peak replaced;
+  // base.speedModifier passes through), re-evaluates the frame when a landing changed them and
+  // raises the crossing foot in `frame`. While active, pass the transforms you want as `base`
+  // rather than calling setTransforms.
+  StepOverUpdate update(WalkGenerator& g, WalkFrame& frame, float dt, const WalkTransforms& base = {});
 
  private:
   struct Plan {
@@ -145,9 +148,9 @@ class StepOverPlanner {
   Plan ideal(float sn, float k) const;
   bool fromTakeOff(float lb, float sn, float k, Plan& pl, std::string& why) const;
   float peakFraction(const WalkCycle& c, int foot, float spatial) const;
-  void startCrossing(const WalkGenerator& g, int foot, float from, float to, float clearance);
-  void stepStart(const WalkGenerator& g, StepOverUpdate& u);
-  void applyLift(const WalkGenerator& g, WalkFrame& f, StepOverUpdate& u) const;
+  void startCrossing(const WalkGenerator& g, int foot, float from, float to, float clearance, float dt);
+  void stepStart(const WalkGenerator& g, StepOverUpdate& u, float dt);
+  void applyLift(const WalkGenerator& g, WalkFrame& f, StepOverUpdate& u);
 
   StepOverParams p_;
   StepObstacle obstacle_;
@@ -160,6 +163,8 @@ class StepOverPlanner {
   int crossingFoot_ = -1;
   float clearance_ = 0;
   float swingFrom_ = 0, swingTo_ = 0;  // centre x of the crossing foot at lift-off and landing
+  float swingTime_ = 0;                // s of cycle time into the crossing step
+  float uBand_ = 0.5f, uExit_ = -1.0f; // swing fractions: reaching the obstacle (predicted), leaving it
   float leadAt_ = 0, trailAt_ = 0, leadLandAt_ = 0;  // ball x where the feet actually came to rest
   bool pendingRestore_ = false, begun_ = false;
 };
