@@ -118,6 +118,8 @@ struct StepOverUpdate {
   bool lifted = false;                // the frame's swing foot was raised
 };
 
+// Plain data only (no strings, vectors or pointers): the navigation agent snapshots it by memcpy
+// with its keyframed state, and static_asserts that it stays trivially copyable.
 class StepOverPlanner {
  public:
   explicit StepOverPlanner(StepOverParams p = {});
