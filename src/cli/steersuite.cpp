@@ -84,11 +84,13 @@ int steersuite(const SteersuiteArgs& a) {
             << "  random regions: " << regions << "\n"
             << "  cameras: " << tc.cameras.size() << "\n"
             << "  time limit: " << c.timeLimit << " s (" << c.scene.frames << " frames at " << c.scene.fps << " fps)\n";
-  if (!a.scene.empty()) {
-    saveScene(c.scene, a.scene);
-    std::cout << "  scene written to " << a.scene << "\n";
+  if (a.convertOnly) {
+    if (!a.scene.empty()) {
+      saveScene(c.scene, a.scene);
+      std::cout << "  scene written to " << a.scene << "\n";
+    }
+    return kOk;
   }
-  if (a.convertOnly) return kOk;
 
   RunOptions ro;
   ro.steering = a.steering == "detour" ? Steering::Detour : Steering::Attention;
@@ -102,6 +104,11 @@ int steersuite(const SteersuiteArgs& a) {
   }
   const RunResult r = runTestCase(x, ro);
   if (!a.dump.empty() && !(dump.flush())) throw Error(a.dump + ": writing the dump failed");
+  if (!a.scene.empty()) {
+    // The scene as run: with the steering mode's walking and attention parameters.
+    saveScene(r.converted.scene, a.scene);
+    std::cout << "  scene written to " << a.scene << "\n";
+  }
   std::cout << "steering: " << a.steering << "\n" << std::fixed;
   for (const AgentResult& ag : r.agents)
     std::cout << "  " << ag.id << ": goals " << ag.goalsReached << "/" << ag.goals << (ag.reached ? " reached" : " not reached")

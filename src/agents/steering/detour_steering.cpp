@@ -105,13 +105,13 @@ void DetourSteering::build() {
   hi += glm::vec2(p_.margin);
 
   rcConfig cfg{};
-  cfg.cs = p_.cellSize > 0 ? p_.cellSize : maxRadius / 2.5f;
+  cfg.cs = p_.cellSize > 0 ? p_.cellSize : maxRadius / 5.0f;
   cfg.ch = 0.1f;
   cfg.walkableSlopeAngle = 45.0f;
   cfg.walkableHeight = static_cast<int>(std::ceil(p_.agentHeight / cfg.ch));
   cfg.walkableClimb = 2;  // 0.2 m: nothing SteerSuite has is climbed
   cfg.walkableRadius = static_cast<int>(std::ceil(maxRadius / cfg.cs));
-  cfg.maxEdgeLen = static_cast<int>(12.0f / cfg.cs);
+  cfg.maxEdgeLen = static_cast<int>(4.0f / cfg.cs);
   cfg.maxSimplificationError = 1.3f;
   cfg.minRegionArea = 8 * 8;
   cfg.mergeRegionArea = 20 * 20;
@@ -165,7 +165,10 @@ void DetourSteering::build() {
   rcFilterWalkableLowHeightSpans(&ctx, cfg.walkableHeight, *hf);
   if (!rcBuildCompactHeightfield(&ctx, cfg.walkableHeight, cfg.walkableClimb, *hf, *chf)) fail("compact the heightfield");
   if (!rcErodeWalkableArea(&ctx, cfg.walkableRadius, *chf)) fail("erode the floor");
-  if (!rcBuildRegionsMonotone(&ctx, *chf, 0, cfg.minRegionArea, cfg.mergeRegionArea)) fail("build regions");
+  // Watershed regions: monotone ones give polygons tens of metres long, whose edge midpoints
+  // mislead Detour's A* into long ways round (curves.xml went round a 100 m wall).
+  if (!rcBuildDistanceField(&ctx, *chf)) fail("build the distance field");
+  if (!rcBuildRegions(&ctx, *chf, 0, cfg.minRegionArea, cfg.mergeRegionArea)) fail("build regions");
   if (!rcBuildContours(&ctx, *chf, cfg.maxSimplificationError, cfg.maxEdgeLen, *cset)) fail("build contours");
   if (!rcBuildPolyMesh(&ctx, *cset, cfg.maxVertsPerPoly, *pm)) fail("build the polygon mesh");
   if (!rcBuildPolyMeshDetail(&ctx, *pm, *chf, cfg.detailSampleDist, cfg.detailSampleMaxError, *dm)) fail("build the detail mesh");
@@ -297,12 +300,8 @@ void DetourSteering::advanceFrame(const FrameContext& ctx) {
       ag->corridor.movePosition(pos, n.query.get(), &n.filter);
       dtVcopy(ag->npos, ag->corridor.getPos());
     }
-    const glm::vec3 v = *s.actor->body().velocity.ptr();
-    if (std::isfinite(v.x) && std::isfinite(v.z)) {
-      ag->vel[0] = v.x;
-      ag->vel[1] = 0.0f;
-      ag->vel[2] = v.z;
-    }
+    // The crowd keeps its own velocity (what it decided last frame): the body follows it with the
+    // walk's lag, and feeding that lag back makes neighbours keep swerving the same way.
     if (retarget) {
       const glm::vec2 g = s.goals[static_cast<size_t>(goal_[i])];
       const float gp[3] = {g.x, 0.0f, g.y};

@@ -47,7 +47,7 @@ struct DetourSteeringParams {
   float maxAcceleration = 8.0f;  // m/s^2, the crowd agents' acceleration limit, 0.1..100, default 8
   float agentHeight = 1.8f;      // m, 0.5..5, default 1.8
   float margin = 5.0f;           // m, floor beyond the actors, goals and obstacles, 0..100, default 5
-  float cellSize = 0.0f;         // m, navigation mesh resolution; 0 = largest radius / 2.5, 0.02..1
+  float cellSize = 0.0f;         // m, navigation mesh resolution; 0 = largest radius / 5, 0.02..1
 };
 
 // One steered actor: its goals in order (floor x, z, m), its radius and desired speed.

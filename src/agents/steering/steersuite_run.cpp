@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ostream>
 
+#include "agents/navigation/navigation_agent.h"
 #include "agents/scene/simulation.h"
 #include "comms/error.h"
 #include "world/scene_params.h"
@@ -62,6 +63,22 @@ RunResult runTestCase(const ExpandedCase& c, const RunOptions& o) {
   so.seed = o.seed;
   so.cacheBudgetBytes = 64u << 20;  // a forward run never goes back: keep the cache small
   Simulation sim(scene, so);
+  // SteerSuite's desired speed becomes the walk's speed: the walk cycle's own speed scaled by
+  // walking.speed_modifier (the time scale of the walk), written into the scene as run too.
+  for (const auto& agent : sim.timeline().agents()) {
+    const auto* nav = dynamic_cast<const NavigationAgent*>(agent.get());
+    if (!nav || !(nav->walker().cycle().speed() > 0)) continue;
+    const float clip = nav->walker().cycle().speed();
+    for (size_t i = 0; i < n; ++i) {
+      float want = 0;
+      for (float v : cc.actors[i].desiredSpeeds) want = std::max(want, v);
+      if (!(want > 0)) continue;
+      const double m = std::clamp(static_cast<double>(want / clip), 0.25, 4.0);
+      scene.actors[i].walking["speed_modifier"] = m;
+      sim.applySet("actors." + scene.actors[i].id + ".walking.speed_modifier=" + std::to_string(m), 0);
+    }
+    break;  // one clip for every actor (convertToScene gives them all the default walk)
+  }
   DetourSteering* detour = nullptr;
   if (o.steering == Steering::Detour) {
     std::vector<DetourActorSpec> specs;
