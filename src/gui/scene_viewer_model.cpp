@@ -403,7 +403,18 @@ void SceneViewerModel::objectMenu(int frame) {
     }
     layout(std::string("action.") + a.label);
   }
-  disabledItem("Walk to it", "needs the walking agents (chapter 6), which are not in the Simulation yet");
+  if (!doc_.sim().timeline().root().find("actors." + actor_ + ".walk.request")) {
+    disabledItem("Walk to it", "this actor has no walking agent (no walking clip)");
+  } else if (ImGui::MenuItem("Walk to it")) {
+    WalkToDesc w;
+    w.time = frame / doc_.scene().fps;
+    w.object = o->id();
+    guarded([&] {
+      doc_.addWalk(actor_, w);
+      logged("Walk to it (" + actor_ + ", " + o->id() + ", frame " + std::to_string(frame) + ")");
+    });
+    ImGui::CloseCurrentPopup();
+  }
   layout("action.Walk to it");
   disabledItem("Invoke competence", "needs competences (issue 7), which are not in the library yet");
 }

@@ -51,6 +51,7 @@ TEST(Document, UndoAndRedoOfEveryEditKindRestoreBitIdenticalStates) {
          r.glance = 1;
          d.addRequest("anna", r);
        }},
+      {"a walk", [](Document& d) { d.addWalk("anna", WalkToDesc{2.0, "can", glm::vec3(0), std::nullopt}); }},
   };
   for (const auto& [name, edit] : edits) {
     SCOPED_TRACE(name);

@@ -321,6 +321,19 @@ void Document::addRequest(const std::string& actorId, const RequestDesc& request
   sceneEdit("request for " + actorId, std::move(after));
 }
 
+void Document::addWalk(const std::string& actorId, const WalkToDesc& walk) {
+  const size_t a = actorIndex(actorId);
+  if (!(walk.time >= 0 && walk.time <= scene_.length())) throw Error("walk for " + actorId + ": time outside the scene");
+  if (!walk.object.empty() && !sim_->world().find(walk.object))
+    throw Error("walk for " + actorId + ": there is no object '" + walk.object + "'");
+  if (walk.object == actorId) throw Error("walk for " + actorId + ": an actor cannot walk to itself");
+  if (!sim_->timeline().root().find("actors." + actorId + ".walk.request"))
+    throw Error("walk for " + actorId + ": the actor has no walking agent");
+  std::vector<ActorDesc> after = scene_.actors;
+  after[a].walks.push_back(walk);
+  sceneEdit("walk for " + actorId, std::move(after));
+}
+
 void Document::rebuild() {
   auto sim = std::make_unique<Simulation>(scene_);
   sim_.swap(sim);

@@ -68,6 +68,10 @@ class Document {
   void removeDestination(const std::string& actorId, size_t index);
   // An attention request for the actor's attention manager (stored in ActorDesc.requests).
   void addRequest(const std::string& actorId, const RequestDesc& request);
+  // A "walk to" command (stored in ActorDesc.walks): at walk.time the actor walks to the object
+  // or floor point. Throws gp::Error (changing nothing) on a time outside the scene, an unknown
+  // object, the actor itself, or an actor without a walking agent.
+  void addWalk(const std::string& actorId, const WalkToDesc& walk);
 
   bool canUndo() const { return done_ > 0; }
   bool canRedo() const { return done_ < history_.size(); }
