@@ -67,7 +67,7 @@ Flat loadFlat() {
 TEST(GlobalPlanner, FlatPathGoesThroughTheDoorwayKeepingTheRadius) {
   const Flat f = loadFlat();
   ASSERT_GE(f.boxes.size(), 10u);
-  EXPECT_NEAR(f.door.hi.x - f.door.lo.x, 1.0f, 1e-4f);
+  EXPECT_NEAR(f.door.hi.x - f.door.lo.x, 1.6f, 1e-4f);
   GlobalPlannerParams p;
   p.agentRadius = 0.3f;
   const auto t0 = std::chrono::steady_clock::now();
@@ -143,12 +143,15 @@ TEST(GlobalPlanner, ShippedFlatScenesAreConsistent) {
 }
 
 TEST(GlobalPlanner, WiderAgentCannotPassTheDoor) {
-  // A 0.6 m radius does not fit a 1 m doorway: the goal is reported unreachable, not walked through.
+  // A 0.8 m radius does not fit the 1.6 m opening: the goal is reported unreachable, not walked through.
   const Flat f = loadFlat();
   GlobalPlannerParams p;
-  p.agentRadius = 0.6f;
+  p.agentRadius = 0.8f;
   const GlobalPlanner g = GlobalPlanner::build(f.obstacles, p);
-  const PlannedPath path = g.findPath(f.start, f.goal);
+  // The goal: open floor in the northern room (at least 1.7 m from everything), walkable for it.
+  const glm::vec2 goal(-1.5f, 5.8f);
+  EXPECT_TRUE(g.walkable(goal));
+  const PlannedPath path = g.findPath(f.start, goal);
   EXPECT_FALSE(path.reached);
   EXPECT_NE(path.reason.find("cannot be reached"), std::string::npos) << path.reason;
   ASSERT_FALSE(path.waypoints.empty());
