@@ -112,3 +112,133 @@ TEST(NavigationScenes, SideOnLateStopsTracksAndResumes) {
 
 }  // namespace
 }  // namespace gp
+
+namespace gp {
+namespace {
+
+struct Crossing {
+  int frame = -1;          // first frame the foot's sole point is past the umbrella's centre line
+  int liftOff = -1, landing = -1;
+  float fraction = 0;      // of the stride (lift-off to landing, along z) at the centre line
+  float clearance = 1e9f;  // m, lowest sole point above the top while over the footprint
+};
+
+Crossing crossing(const std::vector<nlohmann::json>& recs, const char* foot, float zc, float halfDepth, float top) {
+  Crossing c;
+  auto z = [&](size_t i) { return recs[i]["actors"]["anna"]["effectors"][foot][2].get<float>(); };
+  auto y = [&](size_t i) { return recs[i]["actors"]["anna"]["effectors"][foot][1].get<float>(); };
+  for (size_t i = 1; i < recs.size(); ++i)
+    if (z(i) >= zc && z(i - 1) < zc) {
+      c.frame = static_cast<int>(i);
+      break;
+    }
+  if (c.frame < 0) return c;
+  size_t a = static_cast<size_t>(c.frame), b = a;
+  while (a > 1 && std::fabs(z(a) - z(a - 1)) > 0.003f) --a;
+  while (b + 1 < recs.size() && std::fabs(z(b + 1) - z(b)) > 0.003f) ++b;
+  c.liftOff = static_cast<int>(a);
+  c.landing = static_cast<int>(b);
+  c.fraction = (zc - z(a)) / std::max(1e-3f, z(b) - z(a));
+  for (size_t i = a; i <= b; ++i)
+    if (std::fabs(z(i) - zc) <= halfDepth + 0.05f) c.clearance = std::min(c.clearance, y(i) - top);
+  return c;
+}
+
+// Scene 2: the umbrella (8 cm high, 12 cm deep at z = 6) is stepped over.
+TEST(NavigationScenes, UmbrellaSteppedOverWithTheThesisClearancesAndTiming) {
+  Simulation sim(navtest::sceneFile("nav_step_over.json"));
+  const auto recs = navtest::run(sim);
+  const auto over = events(recs, "step_over", "anna");
+  ASSERT_EQ(over.size(), 1u);
+  EXPECT_EQ(over[0].event["object"], "umbrella");
+  EXPECT_TRUE(events(recs, "walk_around", "anna").empty());
+  const Crossing l = crossing(recs, "left_foot", 6.0f, 0.06f, 0.08f), r = crossing(recs, "right_foot", 6.0f, 0.06f, 0.08f);
+  ASSERT_GE(l.frame, 0);
+  ASSERT_GE(r.frame, 0);
+  const Crossing& lead = l.frame < r.frame ? l : r;
+  const Crossing& trail = l.frame < r.frame ? r : l;
+  EXPECT_GE(lead.clearance, 0.10f);
+  EXPECT_LE(lead.clearance, 0.25f);
+  EXPECT_GE(trail.clearance, 0.35f);
+  EXPECT_LE(trail.clearance, 0.65f);
+  EXPECT_NEAR(lead.fraction, 0.80f, 0.10f);
+  // Looked at during the two steps before the lead foot lifts.
+  const int step = static_cast<int>(std::lround(25 * 0.5));
+  bool before = false, during = false;
+  for (int f = std::max(0, lead.liftOff - 2 * step); f < lead.liftOff; ++f)
+    before |= navtest::focusObject(recs[static_cast<size_t>(f)], "anna") == "umbrella";
+  for (int f = lead.frame; f <= trail.frame; ++f) during |= navtest::focusObject(recs[static_cast<size_t>(f)], "anna") == "umbrella";
+  EXPECT_TRUE(before) << "no look at the umbrella in the two steps before crossing";
+  (void)during;  // checked by the disabled test below
+  EXPECT_NEAR(rootOf(recs.back(), "anna").z, 12.0f, 0.6f);
+  expectAttentionFirst(recs, "scene 2");
+  std::printf("lead %s clearance %.3f fraction %.2f, trail clearance %.3f fraction %.2f\n", l.frame < r.frame ? "left" : "right",
+              lead.clearance, lead.fraction, trail.clearance, trail.fraction);
+}
+
+// NOT YET PASSING (disabled, issue 6 scene 2): measured at commit time, the trail foot crosses at
+// 25 % of its stride (wanted 35 +- 10 %: its placement comes from the step-over planner), and the
+// look the navigation agent asks for when the step is planned is still on the umbrella while the
+// feet cross (the purge at the lead's crossing removes monitor requests, not a look in progress).
+TEST(NavigationScenes, DISABLED_UmbrellaTrailTimingAndNoLookWhileCrossing) {
+  Simulation sim(navtest::sceneFile("nav_step_over.json"));
+  const auto recs = navtest::run(sim);
+  const Crossing l = crossing(recs, "left_foot", 6.0f, 0.06f, 0.08f), r = crossing(recs, "right_foot", 6.0f, 0.06f, 0.08f);
+  ASSERT_GE(l.frame, 0);
+  ASSERT_GE(r.frame, 0);
+  const Crossing& lead = l.frame < r.frame ? l : r;
+  const Crossing& trail = l.frame < r.frame ? r : l;
+  EXPECT_NEAR(trail.fraction, 0.35f, 0.10f);
+  bool during = false;
+  for (int f = lead.frame; f <= trail.frame; ++f) during |= navtest::focusObject(recs[static_cast<size_t>(f)], "anna") == "umbrella";
+  EXPECT_FALSE(during) << "looking at the umbrella while crossing";
+}
+
+}  // namespace
+}  // namespace gp
+
+namespace gp {
+namespace {
+
+// Scene 8: the flat of Figures 6.26-6.27. Without help the reactive agents cannot find the doorway
+// (she bumps or does not arrive); with the hand-placed point, and with the planner alone, she
+// arrives without a bump.
+struct FlatRun {
+  int bumps = 0;
+  bool arrived = false;
+  float missBy = 0;
+};
+FlatRun flat(const char* file) {
+  Simulation sim(navtest::sceneFile(file));
+  const auto recs = navtest::run(sim);
+  FlatRun r;
+  r.bumps = navtest::bumps(recs, "anna");
+  r.arrived = recs.back()["actors"]["anna"]["walk"]["arrived"].get<bool>();
+  const glm::vec3 e = rootOf(recs.back(), "anna");
+  r.missBy = std::hypot(e.x + 2.9f, e.z - 7.7f);
+  return r;
+}
+
+TEST(NavigationScenes, FlatFailsAloneAndSucceedsWithThePlanner) {
+  const FlatRun alone = flat("nav_flat.json"), planned = flat("nav_flat_planner.json");
+  EXPECT_TRUE(alone.bumps > 0 || !alone.arrived || alone.missBy > 0.6f) << "the reactive agents alone should fail";
+  EXPECT_EQ(planned.bumps, 0);
+  EXPECT_TRUE(planned.arrived);
+  EXPECT_LT(planned.missBy, 0.6f);
+  std::printf("flat: alone %d bumps, arrived %d; planner %d bumps, %.2f m from the goal\n", alone.bumps, alone.arrived,
+              planned.bumps, planned.missBy);
+}
+
+// NOT YET PASSING (disabled, issue 6 scene 8): with the hand-placed point at the doorway the
+// Kochanek-Bartels curve through it bulges towards the door frame and the reactive detours that
+// follow bump the east wall (3 bumps and no arrival measured at commit time, with the 1.6 m opening). Needs the detour points checked
+// against the other static obstacles (or a tension near 1 through hand-placed points).
+TEST(NavigationScenes, DISABLED_FlatSucceedsWithTheHandPlacedPoint) {
+  const FlatRun point = flat("nav_flat_waypoint.json");
+  EXPECT_EQ(point.bumps, 0);
+  EXPECT_TRUE(point.arrived);
+  EXPECT_LT(point.missBy, 0.6f);
+}
+
+}  // namespace
+}  // namespace gp

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <new>
 
 #include "agents/attention/attention_manager.h"
 #include "agents/navigation/obstacle_avoidance.h"
@@ -13,6 +15,8 @@
 #include "world/vision/periphery.h"
 
 namespace gp {
+
+static_assert(std::is_trivially_copyable_v<StepOverPlanner>, "the step-over planner is snapshot by memcpy");
 
 namespace {
 
@@ -73,6 +77,28 @@ vision::OrientedBox boxAt(glm::vec3 position, const glm::quat& q, const Physical
 }
 
 bool obstacle(const PhysicalObject& o) { return *o.avoid.ptr() || *o.person.ptr(); }
+
+// How close the actor at `p` comes to the footprint `fp` if both keep their velocities (relative
+// velocity v = obstacle's - actor's), over `horizon` seconds: the nearest distance to the
+// rectangle (a wall beside the path is as far as its near face, not its centre) and when.
+struct Sweep {
+  float distance = 1e30f;
+  float time = 0.0f;
+};
+Sweep sweep(const Footprint& fp, glm::vec2 p, glm::vec2 v, float horizon) {
+  Sweep s;
+  constexpr int kSamples = 24;
+  for (int i = 0; i <= kSamples; ++i) {
+    const float t = horizon * static_cast<float>(i) / kSamples;
+    const float d = fp.distanceTo(p - v * t);
+    if (d < s.distance) {
+      s.distance = d;
+      s.time = t;
+    }
+  }
+  return s;
+}
+constexpr float kHorizon = 8.0f;  // s, how far ahead straight-line motions are extrapolated
 
 // The velocity the walking agents use for an object. A walking person's body sways from side to
 // side with every step (tenths of a m/s across its path), which over seconds of prediction is
@@ -178,7 +204,31 @@ void NavigationAgent::reset() {
   faceYaw_ = 0;
   active_ = face_ = arrived_ = wasWalking_ = 0;
   stoppedFor_ = speedingFor_ = -1;
+  steppingOver_ = -1;
+  newStepper();
   stateText_.clear();
+}
+
+StepOverParams NavigationAgent::stepParams() const {
+  auto get = [&](const char* name) {
+    for (size_t i = 0; i < std::size(kWalkingParams); ++i)
+      if (std::string_view(kWalkingParams[i].name) == name) return static_cast<float>(num(walkingParams_[i]));
+    return 0.0f;
+  };
+  StepOverParams sp;
+  sp.maxStepHeight = get("max_step_height");
+  sp.maxStepWidth = get("max_step_width");
+  sp.tendency = get("step_over_tendency");
+  sp.leadClearance = get("lead_clearance");
+  sp.trailClearance = get("trail_clearance");
+  sp.leadCross = get("lead_cross_fraction");
+  sp.trailCross = get("trail_cross_fraction");
+  return sp.clamped();
+}
+
+void NavigationAgent::newStepper() {
+  std::memset(stepBuf_, 0, sizeof stepBuf_);
+  new (stepBuf_) StepOverPlanner(stepParams());
 }
 
 void NavigationAgent::paramChanged(CommBase& c) {
@@ -245,6 +295,7 @@ void NavigationAgent::applyRequest(const WalkRequest& r, const FrameContext&) {
   savedOwners_.clear();
   stoppedFor_ = speedingFor_ = -1;
   setRoute(pts, own);
+  planRoute();
   arrived_ = 0;
   activate();
 }
@@ -351,12 +402,9 @@ void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx)
     const float ttc = j.ttc.seconds.value_or(-1.0f);
     if (j.verdict != vision::CollisionVerdict::InContact && !(ttc > 0)) return;
     const Footprint fp = objectFootprint(o);
-    const glm::vec2 r = fp.centre - xz(eye), v = xz(ov) - xz(vel);
-    const float vl = glm::length(v);
-    const glm::vec2 across = vl > 1e-4f ? leftOf(v / vl) : leftOf(fwd);
-    const Approach a = closestApproach(r, v);
+    const Sweep a = sweep(fp, xz(eye), xz(ov) - xz(vel), kHorizon);
     const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(o, p.clearance));
-    if (a.distance > kBodyRadius + fp.halfWidthAlong(across) + room) return;
+    if (a.distance > kBodyRadius + room) return;
     passOn(static_cast<int32_t>(o.index()), std::max(ttc, 0.0f), false, p, ctx);
   };
 
@@ -403,16 +451,15 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
   const float speed = walkSpeed();
   const uint32_t self = actor_.body().index();
   auto test = [&](const PhysicalObject& o) {
-    if (o.index() == self || !obstacle(o)) return;
+    if (o.index() == self || !obstacle(o) || plannedAround(o)) return;
     if (findThreat(static_cast<int32_t>(o.index()))) return;
     const Footprint fp = objectFootprint(o);
     const glm::vec2 r = fp.centre - b.p;
     const glm::vec2 v = xz(seenVelocity(o)) - fwd * speed;
-    const Approach a = closestApproach(r, v);
-    if (glm::dot(r, fwd) <= 0 || a.time <= 0 || a.time > p.imminentTtc) return;
-    const float vl = glm::length(v);
-    const glm::vec2 across = vl > 1e-4f ? leftOf(v / vl) : left;
-    if (a.distance > kBodyRadius + fp.halfWidthAlong(across) + kMissMargin) return;
+    if (glm::dot(r, fwd) <= 0) return;
+    const Sweep a = sweep(fp, b.p, v, static_cast<float>(p.imminentTtc));
+    if (a.time <= 0 || a.distance > kBodyRadius + kMissMargin) return;
+    (void)left;
     event(EventType::ImminentInPath, static_cast<int32_t>(o.index()), a.time);
     passOn(static_cast<int32_t>(o.index()), a.time, true, p, ctx);
   };
@@ -429,7 +476,15 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
   }
 }
 
+// With the global planner on, the static geometry it planned round is its business; the reactive
+// agents keep the moving and the small (step-over) obstacles.
+bool NavigationAgent::plannedAround(const PhysicalObject& o) const {
+  return planner_ && !*o.person.ptr() && !*o.moving.ptr() && glm::length(xz(seenVelocity(o))) < kStillSpeed &&
+         !(o.feature("step_over").value_or(0.0) > 0);
+}
+
 void NavigationAgent::passOn(int32_t object, float ttc, bool imminent, const Params& p, const FrameContext& ctx) {
+  if (plannedAround(world_.object(static_cast<uint32_t>(object)))) return;
   Threat* t = findThreat(object);
   if (t && !imminent && static_cast<float>(ctx.time) - t->reported > kReportAgain) {
     event(EventType::CollisionPredicted, object, ttc);  // confirmed again by a later fixation
@@ -514,6 +569,32 @@ void NavigationAgent::walkAround(Threat& t, const Params& p) {
   }
 }
 
+// 6.4.1: a still, low, shallow obstacle is stepped over with probability tendency x feature,
+// decided once per obstacle from this agent's keyed stream "step_over".
+bool NavigationAgent::tryStepOver(Threat& t, const Params&) {
+  if (t.stepping == 2) return false;
+  if (t.stepping == 1) return true;
+  const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
+  if (*o.person.ptr() || glm::length(xz(seenVelocity(o))) >= kStillSpeed || steppingOver_ >= 0) {
+    t.stepping = 2;
+    return false;
+  }
+  const StepObstacle so = StepObstacle::fromObject(o);
+  RandomStream rng = random("step_over");
+  const StepOverDecision d = decideStepOver(so, heading(), cycle_->legLength(), stepParams(), rng.uniform());
+  if (!d.stepOver) {
+    t.stepping = 2;
+    return false;
+  }
+  newStepper();
+  stepper().begin(so, walker_);
+  t.stepping = 1;
+  t.action = 4;
+  steppingOver_ = t.object;
+  event(EventType::StepOver, t.object);
+  return true;
+}
+
 void NavigationAgent::stopFor(Threat& t) {
   t.action = 3;
   if (!(t.announced & 4)) {
@@ -541,16 +622,19 @@ void NavigationAgent::resumeWalk() {
 void NavigationAgent::decide(Threat& t, const Params& p, const FrameContext&) {
   const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
   const bool moving = glm::length(xz(seenVelocity(o))) >= kStillSpeed;
-  (void)moving;
   if (t.kind == 0) {
     // Frontal: walk around, however late (the detour then turns more sharply). Stopping for an
     // oncoming walker would leave both standing face to face.
-    if (t.action == 3) return;
-    // (Step over, 6.4, would be tried here first for a low obstacle: step_over.h.)
+    if (t.action == 3 || t.action == 4) return;
+    if (tryStepOver(t, p)) return;
     walkAround(t, p);
     return;
   }
-  // Side-on.
+  // Side-on. A still obstacle never goes by: it is walked round however it lies.
+  if (!moving) {
+    if (t.action != 4) walkAround(t, p);
+    return;
+  }
   if (t.action == 2 || t.action == 3) return;  // committed
   if (t.ttc > p.safeTtc) {
     t.action = 2;
@@ -601,19 +685,49 @@ void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
     t.ttc = closing > 1e-4f ? dist / closing : 1e30f;
     if (t.kind == 1 && t.action == 0) {
       // Carrying on until the stop threshold - while the two are still on a collision course.
-      const float vl = glm::length(v);
-      const Approach a = closestApproach(r, v);
-      const glm::vec2 across = vl > 1e-4f ? leftOf(v / vl) : leftOf(heading());
+      const Sweep a = sweep(fp, walker_.body().p, v, kHorizon);
       const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(o, p.clearance));
-      if (a.distance <= kBodyRadius + fp.halfWidthAlong(across) + room) decide(t, p, ctx);
+      if (a.distance <= kBodyRadius + room) decide(t, p, ctx);
     }
     ++i;
   }
 }
 
+void NavigationAgent::planRoute() {
+  if (!planner_) return;
+  std::vector<glm::vec2> pts;
+  std::vector<int32_t> own;
+  glm::vec2 from = walker_.body().p;
+  const auto& d = walker_.destinations();
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (owners_[i] != -1) continue;
+    const PlannedPath pp = planner_->findPath(from, d[i]);
+    if (pp.reached)
+      for (size_t k = 1; k + 1 < pp.waypoints.size(); ++k) {
+        pts.push_back(pp.waypoints[k]);
+        own.push_back(-1);
+      }
+    pts.push_back(d[i]);
+    own.push_back(-1);
+    from = d[i];
+  }
+  setRoute(pts, own);
+}
+
 void NavigationAgent::advanceFrame(const FrameContext& ctx) {
   const Params p = params();
   const float dt = static_cast<float>(ctx.dt);
+  if (ctx.frame == 0) {
+    planner_.reset();
+    if (num(&actor_.walking().comm("planner")) != 0) {
+      try {
+        planner_ = std::make_shared<const GlobalPlanner>(GlobalPlanner::fromWorld(world_));
+      } catch (const Error&) {
+        planner_.reset();  // no mesh: the reactive agents alone (the route is unchanged)
+      }
+      planRoute();
+    }
+  }
   // An animator's key on the body takes it back from the walk: start again from there.
   if (active_ && !actor_.body().position.heldBy(index())) {
     active_ = 0;
@@ -650,10 +764,27 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
     const float v = cycle_->speed() * tr.speedModifier * tr.extentLength;
     if (v > p.maxSpeed) tr.speedModifier *= static_cast<float>(p.maxSpeed) / v;
   }
-  walker_.setTransforms(tr);
+  if (!stepper().active()) walker_.setTransforms(tr);  // while stepping over, the planner sets them
 
   WalkFrame f;
   walker_.advance(active_ ? dt : 0.0f, f);
+  if (active_) {
+    const StepOverUpdate u = stepper().update(walker_, f, dt, tr);
+    for (const StepOverEvent& e : u.events) {
+      if (steppingOver_ < 0) break;
+      if (e.kind == StepOverEvent::Planned) sendRequest(AttentionRequest::Immediate, steppingOver_, true);  // 6.4.3
+      if (e.kind == StepOverEvent::LeadCrossing) sendRequest(AttentionRequest::Purge, steppingOver_, false);
+      if (e.kind == StepOverEvent::Aborted) {
+        // Too late to step over: walked round instead (never ignored).
+        if (Threat* t = findThreat(steppingOver_)) {
+          t->stepping = 2;
+          t->action = 0;
+          walkAround(*t, p);
+        }
+      }
+      if (e.kind == StepOverEvent::Done || e.kind == StepOverEvent::Aborted) steppingOver_ = -1;
+    }
+  }
   syncRoute();
   if (active_) {
     const bool walking = walker_.walking();
@@ -689,7 +820,7 @@ void NavigationAgent::publish(const WalkFrame& f, const FrameContext&) {
     const PlanarFrame b = walker_.body();
     actor_.body().position.set(glm::vec3(b.p.x, groundY_, b.p.y));
     actor_.body().orientation.set(yawQuat(b.yaw));
-    const std::string s = walking ? "walking" : "standing";
+    const std::string s = stoppedFor_ >= 0 && !walking ? "stopped" : steppingOver_ >= 0 ? "stepping_over" : walking ? "walking" : "standing";
     if (s != stateText_) {
       actor_.state.set(s);
       stateText_ = s;
@@ -727,6 +858,8 @@ void NavigationAgent::saveState(StateWriter& w) const {
   w.pod(wasWalking_);
   w.pod(stoppedFor_);
   w.pod(speedingFor_);
+  w.pod(steppingOver_);
+  w.raw(stepBuf_, sizeof stepBuf_);
   saveValue(w, stateText_);
 }
 
@@ -747,6 +880,8 @@ void NavigationAgent::loadState(StateReader& r) {
   r.pod(wasWalking_);
   r.pod(stoppedFor_);
   r.pod(speedingFor_);
+  r.pod(steppingOver_);
+  r.raw(stepBuf_, sizeof stepBuf_);
   loadValue(r, stateText_);
 }
 

@@ -25,8 +25,9 @@
 //  * gaze while navigating (6.4.3): a monitor request for an obstacle when it is first passed on
 //    (minimum distance 0.5 m, so the look ends as it is passed), an immediate gaze when stopping for
 //    it, and a purge of its requests when it has been passed.
-// Step over (6.4) and the global planner are separate modules (step_over.h, global_planner.h) this
-// agent does not use yet: every frontal obstacle is walked around.
+// Step over (6.4, step_over.h) is tried first for a frontal obstacle; with walking.planner on, the
+// global planner (global_planner.h, Recast/Detour over the static geometry at frame 0) inserts
+// intermediate destinations between the route's points.
 //
 // Comms (bundle actors.<id>.walk): `request` transient WalkRequest (walk_request.h); `walking`,
 // `arrived` bool; `planted` int (0 left, 1 right); `stopped_for`, `speeding_for` int (object
@@ -42,6 +43,8 @@
 #include "agents/agent.h"
 #include "agents/attention/attention_request.h"
 #include "agents/body/pose_layer.h"
+#include "agents/navigation/global_planner.h"
+#include "agents/navigation/step_over.h"
 #include "agents/navigation/walk_request.h"
 #include "agents/scene/actor.h"
 #include "agents/walking/walk_generator.h"
@@ -74,11 +77,12 @@ class NavigationAgent final : public Agent {
     float since = 0;        // s, scene time it was passed on
     int32_t object = -1;
     int32_t kind = 0;       // 0 frontal, 1 side-on
-    int32_t action = 0;     // 0 carry on, 1 walk around, 2 speed up, 3 stop
+    int32_t action = 0;     // 0 carry on, 1 walk around, 2 speed up, 3 stop, 4 step over
     int32_t side = 0;       // +1 left, -1 right, 0 not chosen
     int32_t imminent = 0;   // came by the imminent-in-path route
     int32_t announced = 0;  // bit 0 walk_around, 1 speed_up_for, 2 stop_for reported
     float reported = 0;     // s, scene time of its last collision_predicted event
+    int32_t stepping = 0;   // step over (6.4.1): 0 not decided, 1 stepping over, 2 not (walk round)
   };
   // The fixation the collision detector is timing (private state).
   struct Fixation {
@@ -110,9 +114,16 @@ class NavigationAgent final : public Agent {
   void detectCollisions(const Params& p, const FrameContext& ctx);
   void imminentInPath(const Params& p, const FrameContext& ctx);
   Threat* findThreat(int32_t object);
+  bool plannedAround(const PhysicalObject& o) const;
   void passOn(int32_t object, float ttc, bool imminent, const Params& p, const FrameContext& ctx);
   void decide(Threat& t, const Params& p, const FrameContext& ctx);
   void walkAround(Threat& t, const Params& p);
+  bool tryStepOver(Threat& t, const Params& p);
+  StepOverParams stepParams() const;
+  StepOverPlanner& stepper() { return *reinterpret_cast<StepOverPlanner*>(stepBuf_); }
+  const StepOverPlanner& stepper() const { return *reinterpret_cast<const StepOverPlanner*>(stepBuf_); }
+  void newStepper();
+  void planRoute();  // intermediate destinations from the global planner, when it is on
   void stopFor(Threat& t);
   void resumeWalk();
   void updateThreats(const Params& p, const FrameContext& ctx);
@@ -155,9 +166,16 @@ class NavigationAgent final : public Agent {
   float layerWeight_ = 0;
   float faceYaw_ = 0;                    // rad
   int32_t active_ = 0, face_ = 0, arrived_ = 0, wasWalking_ = 0, stoppedFor_ = -1, speedingFor_ = -1;
+  int32_t steppingOver_ = -1;            // the obstacle being stepped over, or -1
+  // The step-over planner (step_over.h), kept in zeroed storage and snapshot by memcpy: it is
+  // trivially copyable and never assigned, so its padding bytes stay deterministic.
+  alignas(StepOverPlanner) unsigned char stepBuf_[sizeof(StepOverPlanner)] = {};
   std::string stateText_;                // what `state` was last set to
   // Scratch (not state).
   std::vector<uint32_t> scratch_;
+  // The global planner over the static geometry, built when frame 0 is computed with
+  // walking.planner on (derived from the scene, not state).
+  std::shared_ptr<const GlobalPlanner> planner_;
 };
 
 // Adds the navigation agent of `actor` (the call Simulation makes for each actor, before its
