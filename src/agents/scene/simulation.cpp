@@ -5,6 +5,7 @@
 
 #include "agents/attention/attention_manager.h"
 #include "agents/body/mannequin_agent.h"
+#include "agents/competence/competence_agent.h"
 #include "agents/navigation/navigation_agent.h"
 #include "agents/scene/bump_detector.h"
 #include "agents/scene/scene_walks.h"
@@ -117,6 +118,8 @@ Simulation::Simulation(const SceneDescription& scene, const SimulationOptions& o
     addSceneWalks(*timeline_, a, *world_, d);
     // [mannequin] the mannequin agent for `a`
     addMannequinAgent(*timeline_, a, scene, d);
+    // [competence] the actor's competence invocations (issue 7)
+    addCompetenceAgents(*timeline_, a, *world_, *events_, scene, d);
     timeline_->add<BumpDetector>(a, *world_, *events_);
   }
   for (const std::string& s : opts.sets) applySet(s, 0);
@@ -236,6 +239,7 @@ nlohmann::json Simulation::frameRecord() const {
     j["speed"] = std::round(static_cast<double>(glm::length(*a->body().velocity.ptr())) * 1e6) / 1e6;
     j["state"] = *a->state.ptr();
     addGazeAndBody(j, *a, *world_);
+    if (json c = competenceRecord(*a, scene_); !c.is_null()) j["competence"] = c;
     addWalk(j, *a, *world_);
     actors[a->id()] = j;
   }
