@@ -1,8 +1,11 @@
 #include "cli/render_source.h"
 #ifdef GEPPETTO_HAVE_GUI
 
+#include <algorithm>
+#include <cmath>
 #include <unordered_map>
 
+#include "agents/scene/overlays.h"
 #include "agents/scene/simulation.h"
 #include "comms/error.h"
 #include "mannequin/body_mesh.h"
@@ -49,6 +52,53 @@ RenderSource renderSourceFor(Simulation& sim, const std::string& title) {
   return s;
 }
 
+namespace {
+
+// The overlays (agents/scene/overlays.h) as lines and highlights, each kind tagged so the viewer's
+// View > Overlays menu and `render --overlays` can switch it.
+void addOverlays(Simulation& sim, render::RenderScene& scene) {
+  using render::Overlay;
+  const glm::vec3 gazeC(1.0f, 0.85f, 0.1f), periC(0.55f, 0.75f, 1.0f), pathC(0.15f, 0.8f, 0.3f), footC(0.1f, 0.5f, 0.15f),
+      collC(0.95f, 0.15f, 0.1f), awareC(0.95f, 0.55f, 0.1f);
+  auto centreOf = [&](int32_t i) {
+    const PhysicalObject& o = sim.world().object(static_cast<uint32_t>(i));
+    return o.centre();
+  };
+  auto valid = [&](int32_t i) { return i >= 0 && static_cast<size_t>(i) < sim.world().size(); };
+  for (const ActorOverlays& o : overlaysAt(sim)) {
+    if (o.gaze) {
+      addPolyline(scene.lines, {o.eyes, o.focus}, gazeC, Overlay::Gaze);
+      addCross(scene.lines, o.focus, 0.08f, gazeC, Overlay::Gaze, true);
+    }
+    if (o.periphery) {
+      // The cone's edges and its far arc on the ground plane through the eyes.
+      const float r = std::min(o.perceptionRadius, 12.0f);  // drawn no larger than the view needs
+      const float yaw = std::atan2(o.gazeDir.x, o.gazeDir.z);
+      std::vector<glm::vec3> arc{o.eyes};
+      for (int i = 0; i <= 24; ++i) {
+        const float a = yaw + glm::radians(o.peripheryHalfAngleDeg) * (2.0f * static_cast<float>(i) / 24.0f - 1.0f);
+        arc.push_back(o.eyes + r * glm::vec3(std::sin(a), 0.0f, std::cos(a)));
+      }
+      arc.push_back(o.eyes);
+      addPolyline(scene.lines, arc, periC, Overlay::Periphery);
+    }
+    for (int32_t i : o.aware)
+      if (valid(i)) addCircle(scene.lines, centreOf(i) * glm::vec3(1, 0, 1) + glm::vec3(0, 0.03f, 0),
+                              sim.world().object(static_cast<uint32_t>(i)).footprintRadius() + 0.1f, awareC, Overlay::Aware);
+    if (o.path.size() > 1) {
+      std::vector<glm::vec3> p = o.path;
+      for (glm::vec3& v : p) v.y = 0.02f;
+      addPolyline(scene.lines, p, pathC, Overlay::Path);
+    }
+    for (const glm::vec3& f : o.footfalls) addCross(scene.lines, f + glm::vec3(0, 0.02f, 0), 0.1f, footC, Overlay::Footfalls);
+    for (int32_t i : o.collisions)
+      if (valid(i)) addCircle(scene.lines, centreOf(i), sim.world().object(static_cast<uint32_t>(i)).footprintRadius() + 0.2f, collC,
+                              Overlay::Collisions, 32, true);
+  }
+}
+
+}  // namespace
+
 render::DemoFrame buildRenderScene(const RenderSource& source, int frame) {
   if (!source.state) return render::demoFrame(frame);
   SceneDrawState& st = *source.state;
@@ -83,6 +133,7 @@ render::DemoFrame buildRenderScene(const RenderSource& source, int frame) {
     const glm::vec3 head = joints[static_cast<size_t>(st.mannequin.joint(Role::Head))].translation;
     out.cameras.actors.push_back(render::ActorFrame{a->id(), *a->body().position.ptr(), fwd, head + glm::vec3(0, 0.05f, 0), fwd});
   }
+  addOverlays(sim, scene);
   for (const CameraDesc& c : sim.scene().cameras) {
     render::Camera cam;
     cam.eye = c.position;

@@ -30,11 +30,13 @@ class Simulation {
   ~Simulation();
 
   Timeline& timeline() { return *timeline_; }
+  const Timeline& timeline() const { return *timeline_; }
   World& world() { return *world_; }
   const SceneDescription& scene() const { return scene_; }
   const std::vector<std::unique_ptr<Actor>>& actors() const { return actors_; }
   Actor* findActor(std::string_view id) const;
   EventLog& events() { return *events_; }
+  const EventLog& events() const { return *events_; }
 
   // Applies "PATH=VALUE" to a comm (a key at `frame` for keyed comms). Throws gp::Error.
   void applySet(const std::string& assignment, int frame = 0);
