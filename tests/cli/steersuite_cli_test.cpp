@@ -1,10 +1,11 @@
-// geppetto steersuite: converts a SteerSuite test case and writes the scene; asking for a steering
-// run says honestly that it is not available yet (exit 1); a bad file names the file and line.
+// geppetto steersuite: converts a SteerSuite test case and writes the scene (--convert-only), runs
+// it with either steering and prints SteerSuite's metrics; a bad file names the file and line.
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -49,7 +50,8 @@ class SteersuiteCli : public ::testing::Test {
 TEST_F(SteersuiteCli, ConvertsAndWritesTheScene) {
   const std::string scene = (dir_ / "forest.json").string();
   std::string out, err;
-  const int status = run("steersuite '" + (steersuiteDir() / "forest.xml").string() + "' --scene '" + scene + "'", out, err);
+  const int status =
+      run("steersuite '" + (steersuiteDir() / "forest.xml").string() + "' --convert-only --scene '" + scene + "'", out, err);
   EXPECT_EQ(status, 0) << err;
   EXPECT_NE(out.find("agents: 500 (500 placed at random)"), std::string::npos) << out;
   EXPECT_NE(out.find("obstacles: 700 (696 from regions)"), std::string::npos) << out;
@@ -59,15 +61,34 @@ TEST_F(SteersuiteCli, ConvertsAndWritesTheScene) {
   EXPECT_NE(out.find("500 actors"), std::string::npos) << out;
 }
 
-TEST_F(SteersuiteCli, SteeringRunsAreNotAvailableYet) {
-  std::string out, err;
+TEST_F(SteersuiteCli, RunsBothSteeringModesAndPrintsTheMetrics) {
+  const std::string file = (steersuiteDir() / "simple-2.xml").string();
   for (const char* mode : {"attention", "detour"}) {
-    const int status = run("steersuite '" + (steersuiteDir() / "crossing-1.xml").string() + "' --steering " + mode, out, err);
-    EXPECT_EQ(status, 1) << mode;
-    EXPECT_NE(err.find("not available yet"), std::string::npos) << err;
-    EXPECT_NE(err.find("issue 6"), std::string::npos) << err;
+    SCOPED_TRACE(mode);
+    const std::string results = (dir_ / (std::string(mode) + ".json")).string();
+    const std::string scene = (dir_ / (std::string(mode) + "_scene.json")).string();
+    std::string out, err;
+    const int status = run("steersuite '" + file + "' --steering " + mode + " --results '" + results + "' --scene '" + scene +
+                               "' --dump '" + (dir_ / "dump.jsonl").string() + "'",
+                           out, err);
+    ASSERT_EQ(status, 0) << err;
+    EXPECT_NE(out.find(std::string("steering: ") + mode), std::string::npos) << out;
+    EXPECT_NE(out.find("agent0: goals 1/1 reached, collisions 0"), std::string::npos) << out;
+    EXPECT_NE(out.find("reached: 1/1"), std::string::npos) << out;
+    EXPECT_NE(out.find("composite01: "), std::string::npos) << out;
+    EXPECT_NE(out.find("us per actor-frame"), std::string::npos) << out;
+    const std::string json = slurp(results);
+    EXPECT_NE(json.find("\"composite01\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"reached\": 1"), std::string::npos) << json;
+    // The scene as run: the desired speed is the walk's speed modifier; a valid scene.
+    EXPECT_NE(slurp(scene).find("speed_modifier"), std::string::npos);
+    EXPECT_EQ(run("validate '" + scene + "'", out, err), 0) << err;
+    // One dump record per frame, frame 0 included.
+    const std::string dump = slurp(dir_ / "dump.jsonl");
+    EXPECT_GT(std::count(dump.begin(), dump.end(), '\n'), 100);
   }
-  EXPECT_EQ(run("steersuite '" + (steersuiteDir() / "crossing-1.xml").string() + "' --steering other", out, err), 2);
+  std::string out, err;
+  EXPECT_EQ(run("steersuite '" + file + "' --steering other", out, err), 2);
 }
 
 TEST_F(SteersuiteCli, ABadFileNamesTheFileAndLine) {

@@ -1,0 +1,189 @@
+// Running SteerSuite test cases (issue 11): the converted scene really runs with both steering
+// modes - the attention-based navigation and DetourCrowd driving the same walk generators - and
+// gives SteerSuite's metrics. The CI size runs a few small cases fully; GEPPETTO_FULL=1 runs every
+// public case (and more/) in both modes to its time limit (hours for the 400-4000 agent cases).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "agents/steering/steersuite_run.h"
+#include "world/steersuite/steersuite_reader.h"
+
+namespace {
+
+using namespace gp::steersuite;
+
+std::string caseFile(const std::string& name) {
+  const char* env = std::getenv("GEPPETTO_SHARED");
+  const std::string shared = env && *env ? env : std::string(GEPPETTO_SOURCE_DIR) + "/../shared";
+  return shared + "/steersuite/testcases/" + name;
+}
+
+bool full() {
+  const char* e = std::getenv("GEPPETTO_FULL");
+  return e && std::string(e) == "1";
+}
+
+struct Expected {
+  const char* file;
+  size_t agents;
+  size_t obstacles;
+  size_t emitters;
+};
+
+// Agent and obstacle counts after expansion, from the README's table of public files (the same
+// table as tests/world/steersuite_reader_test.cpp).
+const Expected kPublic[] = {
+    {"3-squeeze.xml", 3, 2, 0},
+    {"3-way-confusion-2.xml", 3, 0, 0},
+    {"4-way-confusion.xml", 4, 0, 0},
+    {"4-way-oncomming-square-obstacle.xml", 400, 5, 0},
+    {"4-way-oncomming.xml", 80, 4, 0},
+    {"almost-Vortex.xml", 12, 1, 0},
+    {"basic-office.xml", 400, 20, 0},
+    {"bottleneck-evacuation.xml", 200, 5, 0},
+    {"bottleneck-squeeze-2.xml", 1000, 2, 0},
+    {"circle-20.xml", 20, 0, 0},
+    {"concentric-circles.xml", 20, 0, 0},
+    {"concentric-circles_500.xml", 500, 0, 0},
+    {"crossing-1.xml", 2, 0, 0},
+    {"crossing-3.xml", 2, 0, 0},
+    {"crossing-5.xml", 2, 0, 0},
+    {"crossing-obstacle.xml", 2, 1, 0},
+    {"curves.xml", 1, 6, 0},
+    {"cut-across-2.xml", 6, 0, 0},
+    {"doorway-two-way.xml", 2, 4, 0},
+    {"fan-in.xml", 6, 0, 0},
+    {"forest.xml", 500, 700, 0},
+    {"free-tickets2.xml", 100, 0, 0},
+    {"fun.xml", 3, 2, 0},
+    {"hallway-four-way-2.xml", 400, 4, 0},
+    {"hallway-four-way-open.xml", 400, 0, 0},
+    {"hallway-one-way.xml", 200, 2, 0},
+    {"hallway-twoway-2.xml", 800, 2, 0},
+    {"not-so-simple-examplev2.xml", 120, 2, 0},
+    {"oncoming-1.xml", 2, 0, 0},
+    {"oncoming-3.xml", 2, 0, 0},
+    {"oncoming-group-ref-alone.xml", 2, 0, 0},
+    {"oncoming-obstacle.xml", 2, 1, 0},
+    {"overtake-obstacle.xml", 2, 3, 0},
+    {"plain-obstructed.xml", 2, 0, 0},
+    {"random.xml", 4000, 4, 0},
+    {"similar-direction.xml", 2, 0, 0},
+    {"simple-2.xml", 1, 0, 0},
+    {"simple-emitter.xml", 0, 2, 1},
+    {"simple-obstacle-1.xml", 1, 1, 0},
+    {"simple-obstacle-example.xml", 1, 2, 0},
+    {"simple_examplev2.xml", 1, 2, 0},
+    {"surprise-1.xml", 2, 1, 0},
+    {"testing.xml", 3, 0, 0},
+    {"wall-squeeze.xml", 3, 3, 0},
+    {"more/4-way-confusion.xml", 4, 0, 0},
+    {"more/circle-10.xml", 10, 0, 0},
+    {"more/circle-15.xml", 15, 0, 0},
+    {"more/circle-20.xml", 20, 0, 0},
+    {"more/circle-obstacle-10.xml", 10, 1, 0},
+    {"more/circle-obstacle-15.xml", 15, 1, 0},
+    {"more/circle-obstacle-20.xml", 20, 1, 0},
+    {"more/oncoming-1.xml", 2, 0, 0},
+    {"more/testcase-0.xml", 20, 0, 0},
+};
+
+RunResult run(const std::string& file, Steering s, double maxSeconds = 0) {
+  RunOptions o;
+  o.steering = s;
+  o.maxSeconds = maxSeconds;
+  return runTestCase(expandTestCase(readTestCase(caseFile(file))), o);
+}
+
+const char* name(Steering s) { return s == Steering::Attention ? "attention" : "detour"; }
+
+// Checks that hold for any run: counts as the README lists, metrics consistent with the run.
+void checkRun(const Expected& e, const RunResult& r, Steering s) {
+  SCOPED_TRACE(std::string(e.file) + " " + name(s));
+  ASSERT_EQ(r.agents.size(), e.agents + e.emitters);
+  EXPECT_EQ(r.converted.scene.objects.size(), e.obstacles);
+  EXPECT_TRUE(std::isfinite(r.metrics.composite01));
+  EXPECT_GT(r.frames, 0);
+  EXPECT_LE(r.simulatedSeconds, r.timeLimit + 1e-9);
+  int reached = 0;
+  for (const AgentResult& a : r.agents) {
+    reached += a.reached;
+    // An agent is measured until it finishes: its time is its finishing time, else the run's.
+    EXPECT_NEAR(a.metrics.time, a.reached ? a.finishTime - 0.05 : r.simulatedSeconds, 1e-6) << a.id;
+    EXPECT_GE(a.metrics.energy, 0) << a.id;
+  }
+  EXPECT_EQ(reached, r.reached);
+  // Stops at the first frame every agent is done, else at the limit.
+  if (r.reached == static_cast<int>(r.agents.size()) && !r.agents.empty()) {
+    double last = 0;
+    for (const AgentResult& a : r.agents) last = std::max(last, a.finishTime);
+    EXPECT_NEAR(r.simulatedSeconds, last, 1e-6);
+  } else if (!r.stoppedEarly) {
+    EXPECT_NEAR(r.simulatedSeconds, r.timeLimit - 0.05, 1e-6);
+  }
+}
+
+TEST(SteersuiteRun, OneAgentWalksToItsGoalAtTheDesiredSpeedInBothModes) {
+  // simple-2: one agent, one goal, nothing in the way.
+  for (Steering s : {Steering::Attention, Steering::Detour}) {
+    const RunResult r = run("simple-2.xml", s);
+    checkRun({"simple-2.xml", 1, 0, 0}, r, s);
+    ASSERT_EQ(r.reached, 1) << name(s);
+    EXPECT_EQ(r.agents[0].metrics.collisions, 0) << name(s);
+    // The straight line at 1.3 m/s is the least time; walking (starting, turning, stopping)
+    // takes a little longer, but not twice as long.
+    const Goal& g = r.converted.actors[0].goals.back();
+    const glm::vec3 start = r.converted.scene.actors[0].position;
+    const double straight = glm::length(glm::vec2(g.targetLocation.x - start.x, g.targetLocation.z - start.z)) / 1.3;
+    EXPECT_GT(r.agents[0].finishTime, 0.9 * straight) << name(s);
+    EXPECT_LT(r.agents[0].finishTime, 1.6 * straight) << name(s);
+  }
+}
+
+TEST(SteersuiteRun, AnObstacleInTheWayIsWalkedRoundWithoutContactInBothModes) {
+  for (Steering s : {Steering::Attention, Steering::Detour}) {
+    const RunResult r = run("simple-obstacle-1.xml", s);
+    checkRun({"simple-obstacle-1.xml", 1, 1, 0}, r, s);
+    EXPECT_EQ(r.reached, 1) << name(s);
+    EXPECT_EQ(r.agents[0].metrics.collisions, 0) << name(s);
+  }
+}
+
+TEST(SteersuiteRun, TwoOncomingAgentsBothArriveInBothModes) {
+  for (Steering s : {Steering::Attention, Steering::Detour}) {
+    const RunResult r = run("oncoming-3.xml", s);
+    checkRun({"oncoming-3.xml", 2, 0, 0}, r, s);
+    EXPECT_EQ(r.reached, 2) << name(s);
+  }
+}
+
+TEST(SteersuiteRun, ATimeCutStopsTheRunAndCountsAgentsStillGoing) {
+  const RunResult r = run("crossing-1.xml", Steering::Attention, 3.0);
+  checkRun({"crossing-1.xml", 2, 0, 0}, r, Steering::Attention);
+  EXPECT_TRUE(r.stoppedEarly);
+  EXPECT_EQ(r.reached, 0);
+  EXPECT_NEAR(r.simulatedSeconds, 3.0, 1e-6);
+  for (const AgentResult& a : r.agents) EXPECT_NEAR(a.metrics.time, 3.0, 1e-6) << a.id;
+}
+
+TEST(SteersuiteRun, EveryPublicCaseRunsInBothModes) {
+  if (!full()) GTEST_SKIP() << "GEPPETTO_FULL=1 runs every public case in both modes (hours)";
+  for (const Expected& e : kPublic)
+    for (Steering s : {Steering::Attention, Steering::Detour}) checkRun(e, run(e.file, s), s);
+}
+
+TEST(SteersuiteRun, SmallPublicCasesRunInBothModes) {
+  // The CI size: a few seconds of each two- and three-agent case, both modes.
+  for (const char* f : {"3-squeeze.xml", "crossing-obstacle.xml", "doorway-two-way.xml"}) {
+    const Expected* e = nullptr;
+    for (const Expected& x : kPublic)
+      if (std::string(x.file) == f) e = &x;
+    ASSERT_NE(e, nullptr);
+    for (Steering s : {Steering::Attention, Steering::Detour}) checkRun(*e, run(f, s, 4.0), s);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""The results table of docs/steersuite.md (issue 11): runs every public SteerSuite test case
+(testcases/ and more/) with both steering modes through `geppetto steersuite --results` and prints
+a Markdown table. Cases with more than --large agents are cut at --cut simulated seconds (marked).
+
+usage: tests/cli/steersuite_table.py BUILD/src/geppetto [--shared DIR] [--large N] [--cut S] [--jobs J]
+"""
+import argparse, json, os, subprocess, sys, tempfile
+from concurrent.futures import ThreadPoolExecutor
+
+ap = argparse.ArgumentParser()
+ap.add_argument("geppetto")
+ap.add_argument("--shared", default=os.environ.get("GEPPETTO_SHARED",
+                os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared")))
+ap.add_argument("--large", type=int, default=150, help="agents above this are cut")
+ap.add_argument("--cut", type=float, default=20.0, help="simulated seconds for large cases")
+ap.add_argument("--jobs", type=int, default=2)
+ap.add_argument("--only", nargs="*", help="file names (relative to testcases/) to run")
+a = ap.parse_args()
+root = os.path.join(a.shared, "steersuite", "testcases")
+files = sorted(f for f in os.listdir(root) if f.endswith(".xml") and f != "TestCaseSchema.xsd")
+files += sorted("more/" + f for f in os.listdir(os.path.join(root, "more")) if f.endswith(".xml"))
+if a.only: files = [f for f in files if f in a.only]
+tmp = tempfile.mkdtemp(prefix="gp_steer_table_")
+
+def agents(f):
+    out = subprocess.run([a.geppetto, "steersuite", os.path.join(root, f), "--convert-only"],
+                         capture_output=True, text=True, check=True).stdout
+    n = int(out.split("agents: ")[1].split()[0]) + int(out.split("emitters: ")[1].split()[0])
+    return n
+
+def one(job):
+    f, mode, n = job
+    res = os.path.join(tmp, f.replace("/", "_") + "." + mode + ".json")
+    cmd = [a.geppetto, "steersuite", os.path.join(root, f), "--steering", mode, "--results", res]
+    if n > a.large: cmd += ["--max-seconds", str(a.cut)]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0: return (f, mode, {"error": p.stderr.strip().splitlines()[-1] if p.stderr else "exit %d" % p.returncode})
+    return (f, mode, json.load(open(res)))
+
+counts = {f: agents(f) for f in files}
+jobs = [(f, m, counts[f]) for f in files for m in ("attention", "detour")]
+with ThreadPoolExecutor(a.jobs) as ex: results = list(ex.map(one, jobs))
+r = {(f, m): j for f, m, j in results}
+
+def cell(j):
+    if "error" in j: return "error: " + j["error"], ""
+    per = ",".join(str(x["collisions"]) for x in j["per_agent"]) if len(j["per_agent"]) <= 6 else "%d agents" % j["agents_colliding"]
+    reached = "%d/%d" % (j["reached"], j["agents"])
+    cut = " (cut %g s)" % j["simulated_seconds"] if j["stopped_early"] else ""
+    return (reached + cut, "%d (%s)" % (j["collisions"], per), "%.1f" % j["mean_finish_time"] if j["reached"] else "-",
+            "%.1f" % j["composite01"], "%.0f" % j["us_per_actor_frame"])
+
+print("| case | agents | attention: reached | collisions (per agent) | mean time s | composite01 | us/actor-frame"
+      " | detour: reached | collisions (per agent) | mean time s | composite01 | us/actor-frame |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+sa = sd = 0.0
+comparable = 0
+for f in files:
+    A, D = r[(f, "attention")], r[(f, "detour")]
+    print("| %s | %d | %s | %s |" % (f, counts[f], " | ".join(cell(A)), " | ".join(cell(D))))
+    if "error" not in A and "error" not in D and not A["stopped_early"] and not D["stopped_early"]:
+        sa += A["composite01"]; sd += D["composite01"]; comparable += 1
+print()
+print("Sum of composite01 over the %d cases run to the end in both modes: attention %.1f, detour %.1f (ratio %.3f)."
+      % (comparable, sa, sd, sa / sd if sd else float("nan")))
