@@ -205,7 +205,10 @@ void NavigationAgent::reset() {
   active_ = face_ = arrived_ = wasWalking_ = 0;
   stoppedFor_ = speedingFor_ = -1;
   steppingOver_ = -1;
-  newStepper();
+  // Default parameters: keyed comms have no value before frame 0 (the real ones are taken when a
+  // step over begins), and the planner's bytes are part of the state.
+  std::memset(stepBuf_, 0, sizeof stepBuf_);
+  new (stepBuf_) StepOverPlanner(StepOverParams{});
   stateText_.clear();
 }
 

@@ -213,13 +213,9 @@ void addWalk(nlohmann::json& j, const Actor& a, const World& w) {
   if (auto* v = commValue<bool>(b, "arrived")) k["arrived"] = *v;
   if (auto* v = commValue<int>(b, "planted")) k["planted"] = *v == 0 ? "left" : "right";
   if (auto* v = commValue<glm::vec3>(b, "destination")) k["destination"] = vec(*v);
-  auto objectId = [&](const char* name) -> json {
-    const int* v = commValue<int>(b, name);
-    if (!v || *v < 0 || static_cast<size_t>(*v) >= w.size()) return nullptr;
-    return w.object(static_cast<uint32_t>(*v)).id();
-  };
-  k["stopped_for"] = objectId("stopped_for");
-  k["speeding_for"] = objectId("speeding_for");
+  for (const char* name : {"stopped_for", "speeding_for"})  // absent when it does not apply
+    if (const int* v = commValue<int>(b, name); v && *v >= 0 && static_cast<size_t>(*v) < w.size())
+      k[name] = w.object(static_cast<uint32_t>(*v)).id();
   j["walk"] = k;
 }
 
