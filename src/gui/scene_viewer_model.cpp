@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+
+#include "agents/competence/competence.h"
 #include <cmath>
 #include <cstdio>
 
@@ -38,6 +41,51 @@ SceneViewerModel::SceneViewerModel(Document& doc, DrawerFactory drawers, bool lo
 }
 
 SceneViewerModel::~SceneViewerModel() { bg_.reset(); }  // the worker stops before the members go
+
+void SceneViewerModel::chooseCompetence(const std::string& file) {
+  guarded([&] {
+    const Competence c = loadCompetence(resolveAssetPath(doc_.scene(), file));
+    competenceFile_ = file;
+    competenceContacts_.clear();
+    for (const ContactArg& a : c.contacts) competenceContacts_.push_back(a.name);
+    logged("competence " + file + (c.name.empty() ? "" : " (" + c.name + ")"));
+  });
+}
+
+void SceneViewerModel::invoke(int frame, const std::string& contact, ContactArgDesc arg, const std::string& what) {
+  CompetenceInvocationDesc inv;
+  inv.time = frame / doc_.scene().fps;
+  inv.file = competenceFile_;
+  inv.contacts[contact] = std::move(arg);
+  guarded([&] {
+    doc_.invokeCompetence(actor_, inv);
+    logged(what);
+  });
+}
+
+// A submenu of the active competence's contacts; choosing one invokes (or completes) the competence
+// at `frame` with arg() for that contact. Returns true when an item was chosen.
+bool SceneViewerModel::competenceMenu(const char* label, int frame, const std::function<ContactArgDesc()>& arg,
+                                      const std::string& what) {
+  if (competenceFile_.empty()) {
+    disabledItem(label, "choose a competence in the Competence menu first");
+    layout(std::string("action.") + label);
+    return false;
+  }
+  bool chosen = false;
+  if (ImGui::BeginMenu(label)) {
+    for (const std::string& c : competenceContacts_) {
+      if (ImGui::MenuItem(("as " + c).c_str())) {
+        invoke(frame, c, arg(), what + " as " + c + " (" + actor_ + ", " + competenceFile_ + ", frame " + std::to_string(frame) + ")");
+        chosen = true;
+      }
+      layout(std::string("competence.") + c);
+    }
+    ImGui::EndMenu();
+  }
+  layout(std::string("action.") + label);
+  return chosen;
+}
 
 void SceneViewerModel::ensureDrawer() {
   if (drawerGeneration_ != doc_.generation() || !drawer_) {
@@ -188,7 +236,11 @@ void SceneViewerModel::guarded(F&& f) {
 }
 
 void SceneViewerModel::layout(const std::string& name, float frameWidth) {
-  if (!log_ || menuFrames_ != 2) return;  // the popup's second frame has its final sizes
+  // The popup's second frame has its final sizes; a submenu's items are logged the first time they
+  // are drawn after that.
+  if (!log_ || menuFrames_ < 2) return;
+  if (menuFrames_ == 2 && laidOutAt_ != menuOpenings_) laidOut_.clear(), laidOutAt_ = menuOpenings_;
+  if (!laidOut_.insert(name).second) return;
   const ImVec2 lo = ImGui::GetItemRectMin();
   ImVec2 hi = ImGui::GetItemRectMax();
   if (frameWidth > 0) hi.x = lo.x + frameWidth;  // the slider itself, without its label
@@ -229,6 +281,7 @@ void SceneViewerModel::onClick(int frame, int button, const std::optional<render
   }
   openPending_ = true;
   menuFrames_ = 0;
+  ++menuOpenings_;
 }
 
 bool SceneViewerModel::dragStart(int frame, const render::PickHit& hit) {
@@ -296,6 +349,18 @@ void SceneViewerModel::drawMenus() {
     ImGui::Separator();
     if (ImGui::MenuItem("Save", "Ctrl+S", false, !doc_.path().empty()))
       guarded([&] { doc_.save(), logged("saved " + doc_.path()); });
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Competence")) {
+    // The shipped competences (motions/competences/); the active one is what the menus invoke.
+    std::vector<std::string> files;
+    std::error_code ec;
+    const std::filesystem::path dir = std::filesystem::path(GEPPETTO_SOURCE_DIR) / "motions" / "competences";
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+      if (e.path().extension() == ".json") files.push_back("motions/competences/" + e.path().filename().string());
+    std::sort(files.begin(), files.end());
+    for (const std::string& f : files)
+      if (ImGui::MenuItem(f.c_str(), nullptr, f == competenceFile_)) chooseCompetence(f);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Actor")) {
@@ -416,7 +481,8 @@ void SceneViewerModel::objectMenu(int frame) {
     ImGui::CloseCurrentPopup();
   }
   layout("action.Walk to it");
-  disabledItem("Invoke competence", "needs competences (issue 7), which are not in the library yet");
+  const std::string id = o->id();
+  if (competenceMenu("Invoke competence", frame, [&] { return ContactArgDesc(id); }, "invoke on " + id)) ImGui::CloseCurrentPopup();
 }
 
 void SceneViewerModel::actorMenu(int frame) {
@@ -450,8 +516,10 @@ void SceneViewerModel::actorMenu(int frame) {
     ImGui::TextDisabled("(walking agents, chapter 6, will follow them)");
   }
   ImGui::Separator();
-  disabledItem("Search for a target for a contact", "needs competences (issue 7), which are not in the library yet");
-  disabledItem("React to approaching objects for a contact", "needs competences (issue 7), which are not in the library yet");
+  if (competenceMenu("Search for a target for a contact", frame, [] { return ContactArgDesc(ContactSearch{}); }, "search"))
+    ImGui::CloseCurrentPopup();
+  if (competenceMenu("React to approaching objects for a contact", frame, [] { return ContactArgDesc(ContactReact{}); }, "react"))
+    ImGui::CloseCurrentPopup();
 }
 
 void SceneViewerModel::drawWindows(int currentFrame) {

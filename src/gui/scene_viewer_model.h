@@ -8,6 +8,7 @@
 // and redo; Ctrl+S saves. Every one of these is one Document call.
 #include <functional>
 #include <map>
+#include <set>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -54,6 +55,9 @@ class SceneViewerModel : public ViewerModel {
   void closing() override;
 
   const std::string& selectedActor() const { return actor_; }
+  // The active competence (the Competence menu, or --competence): the file as scenes name it
+  // (e.g. "motions/competences/drink.json"); the object and actor menus invoke it.
+  void chooseCompetence(const std::string& file);
   // Exclusive access to the simulation (an empty lock when not threaded). Tests and callers that
   // read the Document's simulation while the window runs take it.
   std::unique_lock<std::mutex> simLock() { return bg_ ? bg_->lock() : std::unique_lock<std::mutex>(); }
@@ -67,6 +71,9 @@ class SceneViewerModel : public ViewerModel {
   PhysicalObject* objectOfPick(uint32_t pickId) const;
   void objectMenu(int frame);
   void recoveryPrompt();
+
+  void invoke(int frame, const std::string& contact, ContactArgDesc arg, const std::string& what);
+  bool competenceMenu(const char* label, int frame, const std::function<ContactArgDesc()>& arg, const std::string& what);
   void ensureDrawer();  // under the simulation lock
   struct Drawn {
     render::RenderScene scene;
@@ -93,6 +100,8 @@ class SceneViewerModel : public ViewerModel {
   Menu menu_ = Menu::None;
   bool openPending_ = false;  // open the popup in the next drawWindows (inside an ImGui frame)
   int menuFrames_ = 0;        // UI frames the popup has been open (its layout is logged on the 2nd)
+  int menuOpenings_ = 0, laidOutAt_ = -1;
+  std::set<std::string> laidOut_;  // widget names logged since the popup opened
   bool addingDestinations_ = false;
   std::string activeSlider_;  // the comm path of the slider being dragged (its steps merge)
   std::string dragObject_;
@@ -103,6 +112,8 @@ class SceneViewerModel : public ViewerModel {
   double autosave_;           // s, 0: off
   bool recoveryPending_ = false;  // a recovery copy waits for the animator's answer
   double maxWait_ = 0;            // s
+  std::string competenceFile_;    // e.g. "motions/competences/drink.json"; "" none
+  std::vector<std::string> competenceContacts_;
   // Frames the worker drew (hook) or the UI drew itself, by frame; the last one shown stands in
   // while the frame asked for is not ready.
   std::mutex drawnM_;

@@ -334,6 +334,26 @@ void Document::addWalk(const std::string& actorId, const WalkToDesc& walk) {
   sceneEdit("walk for " + actorId, std::move(after));
 }
 
+void Document::invokeCompetence(const std::string& actorId, const CompetenceInvocationDesc& inv) {
+  const size_t a = actorIndex(actorId);
+  if (!(inv.time >= 0 && inv.time <= scene_.length())) throw Error("competence for " + actorId + ": time outside the scene");
+  if (inv.file.empty()) throw Error("competence for " + actorId + ": no competence file");
+  for (const auto& [name, arg] : inv.contacts)
+    if (auto* id = std::get_if<std::string>(&arg); id && !sim_->world().find(*id))
+      throw Error("competence for " + actorId + ": contact '" + name + "': there is no object '" + *id + "'");
+  std::vector<ActorDesc> after = scene_.actors;
+  auto& list = after[a].competences;
+  auto same = std::find_if(list.begin(), list.end(), [&](const CompetenceInvocationDesc& c) {
+    return c.file == inv.file && std::fabs(c.time - inv.time) < 0.5 / scene_.fps;
+  });
+  if (same != list.end()) {
+    for (const auto& [name, arg] : inv.contacts) same->contacts[name] = arg;
+  } else {
+    list.push_back(inv);
+  }
+  sceneEdit("competence for " + actorId, std::move(after));
+}
+
 void Document::rebuild() {
   auto sim = std::make_unique<Simulation>(scene_);
   sim_.swap(sim);

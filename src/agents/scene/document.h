@@ -72,6 +72,12 @@ class Document {
   // or floor point. Throws gp::Error (changing nothing) on a time outside the scene, an unknown
   // object, the actor itself, or an actor without a walking agent.
   void addWalk(const std::string& actorId, const WalkToDesc& walk);
+  // Invokes a competence (stored in ActorDesc.competences), or - when the actor already has an
+  // invocation of the same file at the same time - sets the given contacts on it, so contacts can
+  // be chosen one click at a time before playing. Throws gp::Error (changing nothing) on a time
+  // outside the scene or a contact naming an unknown object; a competence file that cannot be
+  // used is reported by the rebuilt Simulation, and then nothing changes either.
+  void invokeCompetence(const std::string& actorId, const CompetenceInvocationDesc& invocation);
 
   bool canUndo() const { return done_ > 0; }
   bool canRedo() const { return done_ < history_.size(); }
