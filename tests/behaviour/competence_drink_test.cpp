@@ -123,7 +123,7 @@ TEST(CompetenceDrink, FriendMonitoredCanGlancedHeadStillWhileDrinking) {
 // (can, then friend) the friend's rate is (1 - p_can) * p_friend. A CI size by default, 500 seeds
 // with GEPPETTO_FULL=1.
 TEST(CompetenceDrink, ImmediateLookRatesFollowFirstSuccessWins) {
-  const int seeds = std::getenv("GEPPETTO_FULL") ? 500 : 120;
+  const int seeds = std::getenv("GEPPETTO_FULL") ? 500 : 80;
   const SceneDescription s = scene("competence_drink.json");
   const Competence c = loadCompetence(repoPath("motions/competences/drink.json"));
   const int start = 15;

@@ -485,7 +485,8 @@ void CompetenceAgent::run(const FrameContext& ctx) {
   const RigidTransform root{st_.placeRot, st_.placePos + glm::vec3(0, ad.hipHeight(), 0)};
   l.pose = BodyPose::fromPose(pose_, root);
   const double len = ad.length();
-  double w = std::min(1.0, kFadeIn > 0 ? (t + 1.0 / ctx.fps) / kFadeIn : 1.0);
+  // No fade in at the scene's first frame (as a clip played from time 0 starts fully).
+  double w = st_.startFrame == 0 ? 1.0 : std::min(1.0, (t + 1.0 / ctx.fps) / kFadeIn);
   if (len - t < kFadeOut) w = std::min(w, std::max(0.0, (len - t) / kFadeOut));
   l.weight = static_cast<float>(std::clamp(w, 0.0, 1.0));
   layer_.set(l);

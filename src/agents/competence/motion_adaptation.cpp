@@ -10,7 +10,7 @@
 namespace gp {
 
 namespace {
-constexpr double kWindowStep = 1.0 / 120.0;  // s, the resolution of window entry/exit times
+constexpr double kWindowStep = 1.0 / 30.0;  // s, the resolution of window entry/exit times (a frame of the project's clips; the weight is ~0 at the edges)
 
 std::optional<Limb> limbOf(EndEffector e) {
   switch (e) {
