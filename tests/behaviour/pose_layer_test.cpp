@@ -12,14 +12,14 @@
 namespace gp {
 namespace {
 
-// Writes a `walk` layer whose root is 1 m to +x of the standing root and turned 90 deg, with a weight
+// Writes an `action` layer (the actor has no competence, so nothing else writes it) whose root is 1 m to +x of the standing root and turned 90 deg, with a weight
 // per frame; created after the Simulation, as an agent of another family would be.
 struct LayerProducer final : Agent {
   Comm<PoseLayer>& layer;
   std::vector<float> weights;
   RigidTransform target;
   LayerProducer(CommBundle& b, std::vector<float> w, RigidTransform t)
-      : Agent("test.layer"), layer(b.child("motion").addContinuous<PoseLayer>("walk", PoseLayer{}, {"test layer"})), weights(std::move(w)), target(t) {}
+      : Agent("test.layer"), layer(b.child("motion").addContinuous<PoseLayer>("action", PoseLayer{}, {"test layer"})), weights(std::move(w)), target(t) {}
   Phase phase() const override { return Phase::Behaviour; }
   void advanceFrame(const FrameContext& ctx) override {
     PoseLayer l;
@@ -45,13 +45,13 @@ TEST(PoseLayer, TheMannequinShowsALayerByItsWeightAndIgnoresANonFiniteOne) {
     sim.timeline().goTo(f);
     return *a.bundle().child("body").get<glm::vec3>("pelvis").ptr();
   };
-  auto gaze = [&](int f) {
+  auto facing = [&](int f) {  // the head's forward axis (the eyes may look elsewhere)
     sim.timeline().goTo(f);
-    return *a.bundle().child("body").get<glm::vec3>("gaze_dir").ptr();
+    return *a.bundle().child("body").get<glm::quat>("head_orientation").ptr() * glm::vec3(0, 0, 1);
   };
   EXPECT_LT(glm::distance(pelvis(0), standing), 1e-5f) << "weight 0 leaves the body where it stands";
   EXPECT_NEAR(pelvis(1).x, 1.0f, 1e-4f) << "weight 1 puts the root where the layer says";
-  EXPECT_GT(gaze(1).x, 0.9f) << "and turns the body with it (facing +x)";
+  EXPECT_GT(facing(1).x, 0.9f) << "and turns the body with it (facing +x)";
   EXPECT_NEAR(pelvis(2).x, 0.5f, 1e-4f) << "weight 0.5 goes half way";
   EXPECT_NEAR(pelvis(3).x, 1.0f, 1e-4f) << "a weight above 1 is clamped";
   // A layer with a non-finite root is ignored: nothing non-finite reaches the body comms.

@@ -24,7 +24,6 @@ void WalkGenerator::start(const PlanarFrame& body) {
   const int x = cycle_->firstFoot();
   planted_ = x;
   walking_ = arriving_ = passed_ = 0;
-  transforms_ = WalkTransforms{};  // a restart (frame 0 after an edit) must not keep the last run's speed-up
   stepStart_ = 0.0f;
   duration_ = cycle_->stepPeriod(1 - x);
   elapsed_ = 0.0f;
