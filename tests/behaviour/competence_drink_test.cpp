@@ -134,11 +134,18 @@ TEST(CompetenceDrink, ImmediateLookRatesFollowFirstSuccessWins) {
     const auto d = test::runScene(s, frames.back() + 1, static_cast<uint64_t>(seed));
     for (size_t k = 0; k < frames.size(); ++k) {
       const json& r = d[static_cast<size_t>(frames[k])];
+      // A request shows as the look it starts, or as the attention manager's refusal of it as busy
+      // (an earlier immediate look is still running) naming its object.
       bool shift = false;
-      for (const auto& e : r["events"]) shift |= e["type"] == "attention_shift" && e.value("actor", "") == "anna";
+      std::string refused;
+      for (const auto& e : r["events"]) {
+        if (e.value("actor", "") != "anna") continue;
+        shift |= e["type"] == "attention_shift";
+        if (e["type"] == "busy" && e.contains("object")) refused = e["object"];  // only immediate requests are refused as busy
+      }
       const json& a = r["actors"]["anna"];
-      if (!shift || a.value("look_source", "") != "immediate" || !a["focus"].is_object()) continue;
-      const std::string o = a["focus"].value("object", "");
+      std::string o = refused;
+      if (shift && a.value("look_source", "") == "immediate" && a["focus"].is_object()) o = a["focus"].value("object", "");
       if (o == "can1") hits[k][0]++;
       if (o == "bob") hits[k][1]++;
     }
@@ -238,6 +245,25 @@ TEST(CompetenceDrink, Figure518NoSecondaryActions) {
   }
   const int contact = motionFrame(start, 1.3);
   EXPECT_LT(glm::length(hand(d[static_cast<size_t>(contact)]) - canCentre(d[static_cast<size_t>(contact)])), 0.01f);
+}
+
+}  // namespace
+}  // namespace gp
+
+namespace gp {
+namespace {
+
+// Scrubbing: frames recomputed from a restored snapshot (the competence's, HandleAction's and the
+// held comms' state mid-competence) are identical to the frames of a straight run.
+TEST(CompetenceDrink, RecomputedFramesFromASnapshotMatchAStraightRun) {
+  const auto& straight = drinkDump();
+  Simulation sim(scene("competence_drink.json"));
+  sim.timeline().goTo(199);
+  sim.timeline().invalidateFrom(90);  // mid-drink: the can is held, the head kept still
+  for (int f : {150, 95, 60, 120, 199}) {
+    sim.timeline().goTo(f);
+    EXPECT_EQ(sim.frameRecord().dump(), straight[static_cast<size_t>(f)].dump()) << "frame " << f;
+  }
 }
 
 }  // namespace
