@@ -26,6 +26,7 @@ struct ViewOptions {
   double autosaveSeconds = 60;  // s, 0: off
   bool recover = false;         // restore the recovery copy without asking
   std::string competence;       // the active competence file
+  bool designer = false;        // open the competence designer at start
 };
 
 int preview(const RenderSource& src, const ViewOptions& o, const std::string& why) {
@@ -115,6 +116,7 @@ int runView(ViewOptions o) {
       },
       o.viewer.logEvents, o.autosaveSeconds);
   if (!o.competence.empty()) model.chooseCompetence(o.competence);
+  if (o.designer) model.openDesigner();
   try {
     return gui::runViewer(model, o.viewer);
   } catch (const gui::DisplayUnavailable& e) {
@@ -139,6 +141,7 @@ GP_COMMAND("view", "Open the viewer on a scene (without a display: render a shor
              sub.add_option("--autosave", o->autosaveSeconds, "Seconds between recovery copies of unsaved work (default 60; 0: off)")
                  ->check(CLI::NonNegativeNumber);
              sub.add_option("--competence", o->competence, "The active competence, e.g. motions/competences/drink.json (also the Competence menu)");
+             sub.add_flag("--designer", o->designer, "Open the competence designer at start");
              sub.add_flag("--recover", o->recover, "Restore the recovery copy left by a session that died, without asking");
              return [o] { return runView(*o); };
            });

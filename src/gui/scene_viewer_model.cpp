@@ -42,6 +42,27 @@ SceneViewerModel::SceneViewerModel(Document& doc, DrawerFactory drawers, bool lo
 
 SceneViewerModel::~SceneViewerModel() { bg_.reset(); }  // the worker stops before the members go
 
+void SceneViewerModel::openDesigner() {
+  if (!designer_)
+    designer_ = std::make_unique<CompetenceDesignerWindow>(
+        [this](const std::string& name) {
+          // Logged from the window's second frame on, again whenever a widget moves (the lists
+          // above it grow as the designer works); scripts take the latest line.
+          if (!log_ || designerFrames_ < 2) return;
+          const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+          char line[256];
+          std::snprintf(line, sizeof line, "layout: %s %.0f %.0f %.0f %.0f", name.c_str(), lo.x, lo.y, hi.x, hi.y);
+          std::string& last = laidOutDesigner_[name];
+          if (last == line) return;
+          last = line;
+          std::printf("%s\n", line), std::fflush(stdout);
+        },
+        [this](const std::string& what) {
+          if (!what.empty()) logged("designer: " + what);
+        });
+  designer_->open = true;
+}
+
 void SceneViewerModel::chooseCompetence(const std::string& file) {
   guarded([&] {
     const Competence c = loadCompetence(resolveAssetPath(doc_.scene(), file));
@@ -361,6 +382,8 @@ void SceneViewerModel::drawMenus() {
     std::sort(files.begin(), files.end());
     for (const std::string& f : files)
       if (ImGui::MenuItem(f.c_str(), nullptr, f == competenceFile_)) chooseCompetence(f);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Designer...")) openDesigner();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Actor")) {
@@ -558,6 +581,10 @@ void SceneViewerModel::drawWindows(int currentFrame) {
     ++menuFrames_;
     actorMenu(currentFrame);
     ImGui::EndPopup();
+  }
+  if (designer_ && designer_->open) {
+    ++designerFrames_;
+    designer_->draw();
   }
   // A status line over the view's bottom-left corner: the selection and the last edit.
   ImGui::SetNextWindowPos(ImVec2(8, io.DisplaySize.y - 110), ImGuiCond_Always);

@@ -15,6 +15,7 @@
 
 #include "agents/scene/background_compute.h"
 #include "agents/scene/document.h"
+#include "gui/competence_designer_window.h"
 #include "gui/viewer_model.h"
 
 namespace gp::gui {
@@ -58,6 +59,8 @@ class SceneViewerModel : public ViewerModel {
   // The active competence (the Competence menu, or --competence): the file as scenes name it
   // (e.g. "motions/competences/drink.json"); the object and actor menus invoke it.
   void chooseCompetence(const std::string& file);
+  // Opens the competence designer's window (the Competence menu's "Designer...").
+  void openDesigner();
   // Exclusive access to the simulation (an empty lock when not threaded). Tests and callers that
   // read the Document's simulation while the window runs take it.
   std::unique_lock<std::mutex> simLock() { return bg_ ? bg_->lock() : std::unique_lock<std::mutex>(); }
@@ -113,6 +116,9 @@ class SceneViewerModel : public ViewerModel {
   bool recoveryPending_ = false;  // a recovery copy waits for the animator's answer
   double maxWait_ = 0;            // s
   std::string competenceFile_;    // e.g. "motions/competences/drink.json"; "" none
+  std::unique_ptr<CompetenceDesignerWindow> designer_;
+  int designerFrames_ = 0;
+  std::map<std::string, std::string> laidOutDesigner_;  // widget -> its last layout line
   std::vector<std::string> competenceContacts_;
   // Frames the worker drew (hook) or the UI drew itself, by frame; the last one shown stands in
   // while the frame asked for is not ready.

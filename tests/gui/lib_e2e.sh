@@ -24,10 +24,12 @@ wait_for() { for _ in $(seq 1 200); do grep -q "$2" "$1" && return 0; sleep 0.1;
 # click WINDOW X Y: a press and release long enough for ImGui to see (it samples once per frame).
 click() { xdotool mousemove --window "$1" "$2" "$3"; sleep 0.3; xdotool mousedown --window "$1" 1; sleep 0.2; xdotool mouseup --window "$1" 1; sleep 0.5; }
 
-# click_layout WINDOW LOG NAME [checkbox]: clicks the centre of widget NAME (its box for a checkbox).
+# click_layout WINDOW LOG NAME [checkbox]: clicks the centre of widget NAME (its box for a checkbox),
+# where its latest layout line puts it.
 click_layout() {
   local line x0 y0 x1 y1
-  line=$(grep -m1 "^layout: $3 " "$2") || { echo "no layout line for $3"; return 1; }
+  line=$(grep "^layout: $3 " "$2" | tail -1)
+  [ -n "$line" ] || { echo "no layout line for $3"; return 1; }
   read -r x0 y0 x1 y1 <<<"$(echo "$line" | awk '{print $(NF-3), $(NF-2), $(NF-1), $NF}')"
   if [ "${4:-}" = checkbox ]; then click "$1" $(( x0 + 8 )) $(( (y0 + y1) / 2 )); else click "$1" $(( (x0 + x1) / 2 )) $(( (y0 + y1) / 2 )); fi
 }

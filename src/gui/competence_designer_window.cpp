@@ -1,0 +1,177 @@
+#include "gui/competence_designer_window.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "comms/error.h"
+
+namespace gp::gui {
+
+CompetenceDesignerWindow::CompetenceDesignerWindow(std::function<void(const std::string&)> layout,
+                                                   std::function<void(const std::string&)> logged)
+    : layout_(std::move(layout)), logged_(std::move(logged)) {}
+
+template <class F>
+void CompetenceDesignerWindow::act(const std::string& what, F&& f) {
+  try {
+    f();
+    status_ = what;
+    if (logged_) logged_(what);
+  } catch (const Error& e) {
+    status_ = std::string("error: ") + e.what();
+    if (logged_) logged_(status_);
+  }
+}
+
+void CompetenceDesignerWindow::draw() {
+  if (!open) return;
+  ImGui::SetNextWindowSize(ImVec2(520, 560), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(20, 40), ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Competence designer", &open)) {
+    ImGui::End();
+    return;
+  }
+  auto L = [&](const std::string& n) {
+    if (layout_) layout_("designer." + n);
+  };
+  ImGui::InputText("motion (BVH)", motion_, sizeof motion_);
+  L("motion");
+  if (ImGui::Button("Load motion"))
+    act(std::string("loaded ") + motion_, [&] {
+      // As written in the file; read from the working folder, else from the repository's motions.
+      std::error_code ec;
+      const bool here = std::filesystem::exists(motion_, ec);
+      d_.loadMotion(motion_, "", here ? std::string(motion_) : std::string(GEPPETTO_SOURCE_DIR) + "/" + motion_);
+    });
+  L("load_motion");
+  ImGui::SameLine();
+  if (ImGui::Button("Open competence")) act(std::string("opened ") + file_, [&] {
+      if (!*file_) throw Error("Open: type the competence file's name in the File box first");
+      d_ = CompetenceDesigner::open(file_);
+    });
+  L("open");
+  ImGui::InputText("file", file_, sizeof file_);
+  L("file");
+  if (ImGui::Button("Save")) act(std::string("saved competence ") + file_, [&] {
+      if (!*file_) throw Error("Save: type the competence file's name first");
+      d_.save(file_);
+      saved_ = file_;
+    });
+  L("save");
+  if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
+  if (!d_.hasMotion()) {
+    ImGui::TextDisabled("load a motion to start");
+  } else {
+    const Competence& c = d_.competence();
+    const float len = static_cast<float>(d_.motionLength());
+    ImGui::SliderFloat("time (s)", &time_, 0.0f, len, "%.2f");
+    L("time");
+    time_ = std::clamp(time_, 0.0f, len);
+    ImGui::Separator();
+    ImGui::TextUnformatted("Periods");
+    ImGui::InputText("period name", period_, sizeof period_);
+    L("period_name");
+    if (ImGui::Button("Add period at this time"))
+      act(std::string("period ") + period_, [&] { d_.addPeriod(period_, time_); });
+    L("add_period");
+    for (const Period& p : c.periods) {
+      ImGui::BulletText("%s from %.2f s", p.name.c_str(), p.start);
+      ImGui::SameLine();
+      ImGui::PushID(p.name.c_str());
+      if (ImGui::SmallButton("remove")) {
+        const std::string n = p.name;
+        act("removed period " + n, [&] { d_.removePeriod(n); });
+        ImGui::PopID();
+        break;
+      }
+      ImGui::PopID();
+    }
+    ImGui::Separator();
+    ImGui::TextUnformatted("Contacts");
+    ImGui::InputText("contact name", contact_, sizeof contact_);
+    L("contact_name");
+    ImGui::DragFloat3("place-holder (m)", placeholder_, 0.01f);
+    L("placeholder");
+    if (ImGui::Button("Add contact at the place-holder"))
+      act(std::string("contact ") + contact_, [&] { d_.addContact(contact_, glm::vec3(placeholder_[0], placeholder_[1], placeholder_[2])); });
+    L("add_contact");
+    const char* effectors[] = {"left_hand", "right_hand", "left_foot", "right_foot"};
+    ImGui::Combo("end effector", &effector_, effectors, 4);
+    L("effector");
+    if (ImGui::Button("Add contact point at this time")) {
+      const auto e = effectorFromName(effectors[effector_]);
+      act(std::string("contact point ") + effectors[effector_] + " on " + contact_,
+          [&] { d_.addContactPoint(contact_, e.value_or(EndEffector::LeftHand), time_); });
+    }
+    L("add_point");
+    for (const ContactArg& a : c.contacts) {
+      ImGui::BulletText("%s at (%.2f, %.2f, %.2f)%s", a.name.c_str(), a.position.x, a.position.y, a.position.z,
+                        a.secondary() ? ", secondary" : "");
+      for (const ContactPoint& p : a.points)
+        ImGui::Text("      %s at %.2f s", effectorName(p.effector), p.time);
+    }
+    if (!c.periods.empty()) {
+      ImGui::Separator();
+    ImGui::TextUnformatted("Parameters per period");
+      paramPeriod_ = std::clamp(paramPeriod_, 0, static_cast<int>(c.periods.size()) - 1);
+      if (ImGui::BeginCombo("period", c.periods[static_cast<size_t>(paramPeriod_)].name.c_str())) {
+        for (size_t i = 0; i < c.periods.size(); ++i)
+          if (ImGui::Selectable(c.periods[i].name.c_str(), static_cast<int>(i) == paramPeriod_)) paramPeriod_ = static_cast<int>(i);
+        ImGui::EndCombo();
+      }
+      const std::string period = c.periods[static_cast<size_t>(paramPeriod_)].name;
+      // One row per parameter, and per contact for the per-contact ones (EyeAction's looks and
+      // monitoring, HandleAction's hold), in the designer's contact order.
+      std::vector<std::pair<const CompetenceParamSpec*, std::string>> rows;
+      for (const CompetenceParamSpec& s : competenceParams()) {
+        if (!s.perContact) rows.emplace_back(&s, "");
+        else
+          for (const ContactArg& a : c.contacts) rows.emplace_back(&s, a.name);
+      }
+      for (const auto& [sp, contact] : rows) {
+        const CompetenceParamSpec& s = *sp;
+        const std::string label = contact.empty() ? std::string(s.name) : std::string(s.name) + " (" + contact + ")";
+        ImGui::PushID(label.c_str());
+        ParamConstraint k = c.constraint(paramPeriod_, s.name, contact);
+        float v = static_cast<float>(k.fixed ? *k.fixed : k.standard ? *k.standard : s.def);
+        ImGui::SetNextItemWidth(160);
+        const bool moved = ImGui::SliderFloat(label.c_str(), &v, static_cast<float>(s.min), static_cast<float>(s.max), "%.2f");
+        L(std::string("param.") + s.name + (contact.empty() ? "" : "." + contact));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", s.doc);
+        if (moved) {
+          ParamConstraint n = k;
+          if (n.fixed) n.fixed = v;
+          else n.standard = v;
+          if (n.min && *n.min > v) n.min = v;
+          if (n.max && *n.max < v) n.max = v;
+          act("", [&] { d_.setParam(period, s.name, n, contact); });
+        }
+        ImGui::SameLine();
+        auto mark = [&](const char* what, std::optional<double> ParamConstraint::*field) {
+          if (ImGui::SmallButton(what)) {
+            ParamConstraint n = k;
+            if (field == &ParamConstraint::fixed) n = ParamConstraint{}, n.fixed = v;
+            else n.fixed.reset(), n.*field = v;
+            act(label + " " + what + " in " + period, [&] { d_.setParam(period, s.name, n, contact); });
+          }
+          ImGui::SameLine();
+        };
+        mark("min", &ParamConstraint::min);
+        mark("max", &ParamConstraint::max);
+        mark("std", &ParamConstraint::standard);
+        mark("fixed", &ParamConstraint::fixed);
+        ImGui::NewLine();
+        ImGui::PopID();
+      }
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace gp::gui

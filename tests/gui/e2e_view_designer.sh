@@ -1,0 +1,72 @@
+#!/bin/bash
+# End-to-end: build a small competence in the designer and save it, and the file loads. The real
+# `geppetto view --designer` under Xvfb: load motions/drink.bvh, add a period, a contact `can` at
+# the place-holder and a left-hand contact point, type a file name, save; then a scene invoking the
+# saved file on a can simulates and the actor runs it.
+# Exits 77 (skipped) when Xvfb or xdotool is missing.
+# Usage: e2e_view_designer.sh GEPPETTO_BINARY [OUTPUT_DIR]
+set -u
+bin="$1"
+out="${2:-$(mktemp -d)}"
+here="$(cd "$(dirname "$0")" && pwd)"
+. "$here/lib_e2e.sh"
+e2e_require
+mkdir -p "$out"
+e2e_scene "$out/scene.json"
+rm -f "$out/mine.json" "$out/shot.png" "$out/scene.recovery.json"
+cat > "$out/drive.sh" <<'DRIVE'
+#!/bin/bash
+set -u
+bin="$1"; out="$2"; here="$3"
+. "$here/lib_e2e.sh"
+"$bin" view "$out/scene.json" --size 1024x700 --log-events --autosave 0 --designer --quit-after 25 \
+  --screenshot "$out/shot.png" > "$out/log.txt" 2>&1 &
+pid=$!
+wait_for "$out/log.txt" "layout: designer.load_motion" || exit 1
+win=$(xdotool search --sync --name "Geppetto" | head -1)
+click_layout "$win" "$out/log.txt" designer.load_motion
+wait_for "$out/log.txt" "edit: designer: loaded" || exit 1
+sleep 0.5  # the widgets below move; their new layout lines come next frame
+wait_for "$out/log.txt" "layout: designer.add_period" || exit 1
+click_layout "$win" "$out/log.txt" designer.add_period
+wait_for "$out/log.txt" "edit: designer: period reach" || exit 1
+sleep 0.5  # the widgets below move; their new layout lines come next frame
+click_layout "$win" "$out/log.txt" designer.add_contact
+wait_for "$out/log.txt" "edit: designer: contact can" || exit 1
+sleep 0.5  # the widgets below move; their new layout lines come next frame
+click_layout "$win" "$out/log.txt" designer.add_point
+wait_for "$out/log.txt" "edit: designer: contact point left_hand on can" || exit 1
+sleep 0.5  # the widgets below move; their new layout lines come next frame
+# The file name, typed into the empty field.
+click_layout "$win" "$out/log.txt" designer.file
+xdotool type --window "$win" --delay 30 "$out/mine.json"; sleep 0.3
+click_layout "$win" "$out/log.txt" designer.save
+wait_for "$out/log.txt" "edit: designer: saved competence" || exit 1
+wait $pid
+DRIVE
+chmod +x "$out/drive.sh"
+xvfb-run -a -s "-screen 0 1024x700x24" "$out/drive.sh" "$bin" "$out" "$here"
+rc=$?
+cat "$out/log.txt"
+[ $rc -eq 0 ] || { echo "FAIL: the drive script failed ($rc)"; exit 1; }
+[ -s "$out/mine.json" ] || { echo "FAIL: the competence was not saved"; exit 1; }
+python3 - "$out" <<'PY' || exit 1
+import json, sys
+out = sys.argv[1]
+c = json.load(open(out + "/mine.json"))
+s = json.load(open(out + "/scene.json"))
+s["frames"] = 150
+s["actors"][0]["competences"] = [{"time": 0.2, "file": out + "/mine.json", "contacts": {"can": "can"}}]
+json.dump(s, open(out + "/invoke.json", "w"))
+print("saved competence:", json.dumps(c)[:300])
+PY
+"$bin" simulate "$out/invoke.json" --dump "$out/dump.jsonl" > /dev/null || { echo "FAIL: a scene invoking the saved competence does not load"; exit 1; }
+python3 - "$out/dump.jsonl" <<'PY' || exit 1
+import json, sys
+phases = set()
+for line in open(sys.argv[1]):
+    c = json.loads(line)["actors"]["anna"].get("competence")
+    if c: phases.add(c.get("phase"))
+assert phases & {"walking", "running"}, "the saved competence never ran: %r" % phases
+print("PASS: the designed competence loads and runs: %r" % sorted(phases))
+PY
