@@ -35,6 +35,7 @@ SceneViewerModel::SceneViewerModel(Document& doc, DrawerFactory drawers, bool lo
       Drawn d;
       drawer_(frame, d.scene, d.cameras);
       d.revision = doc_.revision();
+      if (log_) d.focus = focusNow();
       keep(frame, std::move(d));
     });
   }
@@ -106,6 +107,13 @@ bool SceneViewerModel::competenceMenu(const char* label, int frame, const std::f
   }
   layout(std::string("action.") + label);
   return chosen;
+}
+
+std::string SceneViewerModel::focusNow() const {
+  const CommBase* c = actor_.empty() ? nullptr : doc_.sim().timeline().root().find("actors." + actor_ + ".gaze.focus_object");
+  if (!c || c->type() != typeid(int) || !c->hasValue()) return {};
+  const int i = *static_cast<const Comm<int>*>(c)->ptr();
+  return i >= 0 && static_cast<size_t>(i) < doc_.sim().world().size() ? doc_.sim().world().object(static_cast<uint32_t>(i)).id() : std::string();
 }
 
 void SceneViewerModel::ensureDrawer() {
@@ -212,6 +220,7 @@ void SceneViewerModel::buildFrame(int frame, render::RenderScene& scene, render:
         Drawn d;
         drawer_(f, d.scene, d.cameras);
         d.revision = rev;
+        if (log_) d.focus = focusNow();
         shown_ = d;
         keep(f, std::move(d));
         have = true;
@@ -221,6 +230,12 @@ void SceneViewerModel::buildFrame(int frame, render::RenderScene& scene, render:
     }
     maxWait_ = std::max(maxWait_, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     if (have) haveShown_ = true;
+    if (have && log_ && (f != loggedFrame_ || shown_.focus != loggedFocus_)) {
+      // For scripts: what the window shows, frame by frame, and whom the selected actor attends to.
+      std::printf("shown: frame %d focus %s=%s\n", f, actor_.c_str(), shown_.focus.empty() ? "-" : shown_.focus.c_str());
+      std::fflush(stdout);
+      loggedFrame_ = f, loggedFocus_ = shown_.focus;
+    }
     if (haveShown_) {
       scene = shown_.scene;
       cameras = shown_.cameras;

@@ -82,7 +82,11 @@ class SceneViewerModel : public ViewerModel {
     render::RenderScene scene;
     render::CameraTargets cameras;
     uint64_t revision = 0;
+    std::string focus;  // the selected actor's focus of attention (object id, or "")
   };
+  std::string focusNow() const;  // under the simulation lock, the timeline at the drawn frame
+  int loggedFrame_ = -1;
+  std::string loggedFocus_;
   void keep(int frame, Drawn d);  // into the hand-over cache (any thread)
   void actorMenu(int frame);
   void paramSliders(CommBundle& bundle, int frame, const char* group);

@@ -1,6 +1,7 @@
 #!/bin/bash
 # End-to-end: the real `geppetto view` in an X window under Xvfb, driven by xdotool. Clicks the
-# can, chooses "Glance at it" in its pop-up menu, saves with Ctrl+S, and checks the screenshot
+# can, chooses "Glance at it" in its pop-up menu, plays (the window shows the actor's focus
+# becoming the can), saves with Ctrl+S, and checks the screenshot
 # and the saved sidecar of edits.
 # Exits 77 (skipped) when Xvfb or xdotool is missing.
 # Usage: e2e_view_glance.sh GEPPETTO_BINARY [OUTPUT_DIR]
@@ -12,6 +13,13 @@ here="$(cd "$(dirname "$0")" && pwd)"
 e2e_require
 mkdir -p "$out"
 e2e_scene "$out/scene.json"
+# Undirected attention always looks ahead here, so a focus on the can can only come from the glance.
+python3 - "$out/scene.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["actors"][0]["attention"] = {"look_forward": 1.0}
+json.dump(s, open(sys.argv[1], "w"))
+PY
 rm -f "$out/scene.edits.json" "$out/shot.png"
 cat > "$out/drive.sh" <<'DRIVE'
 #!/bin/bash
@@ -23,11 +31,15 @@ bin="$1"; out="$2"; here="$3"
 pid=$!
 wait_for "$out/log.txt" "layout: pick" || exit 1
 win=$(xdotool search --sync --name "Geppetto" | head -1)
+wait_for "$out/log.txt" "shown: frame 0 focus anna=-" || exit 1  # looking ahead before the glance
 # The can is the first object: pick id 1.
 click_pick "$win" "$out/log.txt" 1
 wait_for "$out/log.txt" "layout: action.Glance at it" || exit 1
 click_layout "$win" "$out/log.txt" "action.Glance at it"
 wait_for "$out/log.txt" "edit: Glance at it" || exit 1
+# Play: the window shows frames on from the current one, and the actor's focus becomes the can.
+xdotool key --window "$win" space
+wait_for "$out/log.txt" "shown: frame [1-9][0-9]* focus anna=can" || exit 1
 ctrl_key "$win" s
 wait_for "$out/log.txt" "edit: saved" || exit 1
 wait $pid
