@@ -67,3 +67,30 @@ TEST(AttentionSearch, HiddenTargetGivesLeftAndRightScansThenADestination) {
 
 }  // namespace
 }  // namespace gp
+
+namespace gp {
+namespace {
+using namespace attention_test;
+
+TEST(AttentionSearch, TheActorWalksToTheSearchDestination) {
+  Simulation sim(scene(searchScene(true)));
+  Actor& anna = *sim.findActor("anna");
+  int destAt = -1;
+  for (int f = 0; f < 300 && destAt < 0; ++f) {
+    sim.timeline().goTo(f);
+    if (countEvents(sim, EventType::SearchDestination) > 0) destAt = f;
+  }
+  ASSERT_GT(destAt, 0);
+  const glm::vec3 d = anna.bundle().findChild("search")->get<glm::vec3>("destination").get();
+  const glm::vec3 start = *anna.body().position.ptr();
+  const float before = glm::distance(glm::vec2(start.x, start.z), glm::vec2(d.x, d.z));
+  ASSERT_GT(before, 1.0f) << "a destination worth walking to";
+  sim.timeline().goTo(std::min(destAt + 100, sim.timeline().length() - 1));
+  const glm::vec3 p = *anna.body().position.ptr();
+  EXPECT_LT(glm::distance(glm::vec2(p.x, p.z), glm::vec2(d.x, d.z)), before - 1.0f)
+      << "4 s after the destination the actor has walked at least 1 m towards it";
+  EXPECT_TRUE(*anna.bundle().child("walk").get<bool>("walking").ptr() || *anna.bundle().child("walk").get<bool>("arrived").ptr());
+}
+
+}  // namespace
+}  // namespace gp

@@ -7,6 +7,7 @@
 #include "agents/body/mannequin_agent.h"
 #include "agents/competence/competence_agent.h"
 #include "agents/navigation/navigation_agent.h"
+#include "agents/navigation/search_walker.h"
 #include "agents/scene/bump_detector.h"
 #include "agents/scene/scene_walks.h"
 #include "world/mesh.h"
@@ -116,6 +117,8 @@ Simulation::Simulation(const SceneDescription& scene, const SimulationOptions& o
     addNavigationAgent(*timeline_, a, *world_, *events_, scene, d);
     // [walks] the scene's "walk to" commands, sent to the navigation agent at their times
     addSceneWalks(*timeline_, a, *world_, d);
+    // [search] an attention search's destinations, walked to (4.4.3)
+    addSearchWalker(*timeline_, a);
     // [mannequin] the mannequin agent for `a`
     addMannequinAgent(*timeline_, a, scene, d);
     // [competence] the actor's competence invocations (issue 7)
