@@ -134,8 +134,9 @@ void CompetenceDesignerWindow::draw() {
         else
           for (const ContactArg& a : c.contacts) rows.emplace_back(&s, a.name);
       }
-      for (const auto& [sp, contact] : rows) {
-        const CompetenceParamSpec& s = *sp;
+      for (const auto& row : rows) {
+        const CompetenceParamSpec& s = *row.first;
+        const std::string& contact = row.second;  // a plain reference: lambdas below capture it
         const std::string label = contact.empty() ? std::string(s.name) : std::string(s.name) + " (" + contact + ")";
         ImGui::PushID(label.c_str());
         ParamConstraint k = c.constraint(paramPeriod_, s.name, contact);
