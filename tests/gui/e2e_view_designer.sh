@@ -44,11 +44,7 @@ click_layout "$win" "$out/log.txt" designer.save
 wait_for "$out/log.txt" "edit: designer: saved competence" || exit 1
 wait $pid
 DRIVE
-chmod +x "$out/drive.sh"
-xvfb-run -a -s "-screen 0 1024x700x24" "$out/drive.sh" "$bin" "$out" "$here"
-rc=$?
-cat "$out/log.txt"
-[ $rc -eq 0 ] || { echo "FAIL: the drive script failed ($rc)"; exit 1; }
+e2e_drive 1024x700 "$bin" "$out" "$here" "$out/log.txt"
 [ -s "$out/mine.json" ] || { echo "FAIL: the competence was not saved"; exit 1; }
 python3 - "$out" <<'PY' || exit 1
 import json, sys

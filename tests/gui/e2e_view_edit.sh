@@ -32,11 +32,7 @@ ctrl_key "$win" s
 wait_for "$out/log.txt" "edit: saved" || exit 1
 wait $pid
 DRIVE
-chmod +x "$out/drive.sh"
-xvfb-run -a -s "-screen 0 1024x640x24" "$out/drive.sh" "$bin" "$out" "$here"
-rc=$?
-cat "$out/log.txt"
-[ $rc -eq 0 ] || { echo "FAIL: the drive script failed ($rc)"; exit 1; }
+e2e_drive 1024x640 "$bin" "$out" "$here" "$out/log.txt"
 [ -s "$out/shot.png" ] || { echo "FAIL: no screenshot"; exit 1; }
 python3 - "$out/scene.edits.json" <<'PY' || exit 1
 import json, sys

@@ -43,3 +43,15 @@ click_pick() {
 
 # ctrl_key WINDOW KEY: held long enough to span a UI frame.
 ctrl_key() { xdotool keydown --window "$1" ctrl "$2"; sleep 0.6; xdotool keyup --window "$1" "$2" ctrl; }
+
+# e2e_drive SCREEN BIN OUT HERE LOG...: runs OUT/drive.sh under Xvfb at SCREEN (WxH), prints the
+# viewer's logs, and exits 1 if the drive script failed.
+e2e_drive() {
+  local screen="$1" bin="$2" out="$3" here="$4" rc
+  shift 4
+  chmod +x "$out/drive.sh"
+  xvfb-run -a -s "-screen 0 ${screen}x24" "$out/drive.sh" "$bin" "$out" "$here"
+  rc=$?
+  cat "$@" 2>/dev/null
+  [ $rc -eq 0 ] || { echo "FAIL: the drive script failed ($rc)"; exit 1; }
+}
