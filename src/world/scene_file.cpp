@@ -439,7 +439,7 @@ WalkToDesc Reader::walkTo(const json& j, const std::string& path) const {
 }
 
 CompetenceInvocationDesc Reader::competence(const json& j, const std::string& path) const {
-  keys(j, path, {"time", "file", "contacts"});
+  keys(j, path, {"time", "file", "contacts", "params", "contact_params"});
   CompetenceInvocationDesc c;
   if (auto it = j.find("time"); it != j.end()) c.time = time(*it, join(path, "time"));
   c.file = string(required(j, path, "file"), join(path, "file"));
@@ -460,6 +460,41 @@ CompetenceInvocationDesc Reader::competence(const json& j, const std::string& pa
         else c.contacts[ci.key()] = name(v, cp);
       } else {
         fail(cp, "expected an object or actor id, a position [x, y, z], \"search\" or \"react\", got " + describe(v));
+      }
+    }
+  }
+  // period -> parameter -> number; the competence's own ranges are checked when it is loaded.
+  auto values = [&](const json& m, const std::string& p) {
+    object(m, p);
+    if (m.size() > SceneLimits::maxItemsPerList) fail(p, "too many parameters (limit max_items_per_list)");
+    std::map<std::string, double> out;
+    for (auto it = m.begin(); it != m.end(); ++it) {
+      checkName(it.key(), join(p, it.key()), "parameter name");
+      out[it.key()] = number(it.value(), join(p, it.key()), -1e6, 1e6);
+    }
+    return out;
+  };
+  if (auto it = j.find("params"); it != j.end()) {
+    const std::string p = join(path, "params");
+    object(*it, p);
+    if (it->size() > SceneLimits::maxItemsPerList) fail(p, "too many periods (limit max_items_per_list)");
+    for (auto pi = it->begin(); pi != it->end(); ++pi) {
+      checkName(pi.key(), join(p, pi.key()), "period name");
+      c.params[pi.key()] = values(pi.value(), join(p, pi.key()));
+    }
+  }
+  if (auto it = j.find("contact_params"); it != j.end()) {
+    const std::string p = join(path, "contact_params");
+    object(*it, p);
+    if (it->size() > SceneLimits::maxItemsPerList) fail(p, "too many periods (limit max_items_per_list)");
+    for (auto pi = it->begin(); pi != it->end(); ++pi) {
+      const std::string pp = join(p, pi.key());
+      checkName(pi.key(), pp, "period name");
+      object(pi.value(), pp);
+      if (pi.value().size() > SceneLimits::maxItemsPerList) fail(pp, "too many contacts (limit max_items_per_list)");
+      for (auto ci = pi.value().begin(); ci != pi.value().end(); ++ci) {
+        checkName(ci.key(), join(pp, ci.key()), "contact name");
+        c.contactParams[pi.key()][ci.key()] = values(ci.value(), join(pp, ci.key()));
       }
     }
   }
@@ -838,7 +873,10 @@ json sceneToJson(const SceneDescription& s) {
         else if (std::holds_alternative<ContactSearch>(arg)) contacts[name] = "search";
         else contacts[name] = "react";
       }
-      comps.push_back({{"time", c.time}, {"file", c.file}, {"contacts", contacts}});
+      json cj = {{"time", c.time}, {"file", c.file}, {"contacts", contacts}};
+      if (!c.params.empty()) cj["params"] = c.params;
+      if (!c.contactParams.empty()) cj["contact_params"] = c.contactParams;
+      comps.push_back(cj);
     }
     j["competences"] = comps;
     actors.push_back(j);

@@ -102,6 +102,12 @@ struct CompetenceInvocationDesc {
   double time = 0;                                  // s, in [0, scene length]
   std::string file;                                 // competence JSON (resolveAssetPath)
   std::map<std::string, ContactArgDesc> contacts;   // contact name -> argument; a contact left out uses its original position
+  // The user's values for the competence's secondary-action parameters (5.7's sliders), each kept
+  // inside the designer's range when the competence starts; a parameter left out takes the designer's
+  // standard (or fixed) value. Names are checked against the competence when the scene is built.
+  std::map<std::string, std::map<std::string, double>> params;  // period -> parameter -> value
+  std::map<std::string, std::map<std::string, std::map<std::string, double>>> contactParams;  // period -> contact -> parameter -> value
+  bool operator==(const CompetenceInvocationDesc&) const = default;
 };
 
 // A "walk to" command (the GUI's menu item, or written by hand): at `time` the actor walks to an

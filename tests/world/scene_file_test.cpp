@@ -203,7 +203,9 @@ TEST(SceneFile, EveryFieldSurvivesSaveAndLoad) {
   doc["actors"][0]["play"] = json::parse(R"([{"time": 0.5, "motion": "motions/drink.bvh", "loop": true, "rig": "cmu"},
                                              {"motion": "motions/catch.bvh"}])");
   doc["actors"][0]["competences"] = json::parse(R"([{"time": 1, "file": "motions/competences/drink.json",
-      "contacts": {"can": "bin", "friend": "bob", "spot": [1, 0.8, 2], "target": "search", "ball": "react"}}])");
+      "contacts": {"can": "bin", "friend": "bob", "spot": [1, 0.8, 2], "target": "search", "ball": "react"},
+      "params": {"drinking": {"keep_head_still": 1}},
+      "contact_params": {"reaching": {"can": {"immediate_probability": 0.25}}}}])");
   doc["cameras"] = json::parse(R"([{"name": "side", "position": [5, 2, 0], "target": [0, 1, 0], "fov_deg": 35},
                                    {"name": "top", "position": [0, 20, 0.1], "target": [0, 0, 0]}])");
   const gp::SceneDescription a = parseScene(doc, "scene.json");
@@ -211,6 +213,8 @@ TEST(SceneFile, EveryFieldSurvivesSaveAndLoad) {
   EXPECT_TRUE(std::holds_alternative<gp::ContactSearch>(a.actors[0].competences[0].contacts.at("target")));
   EXPECT_TRUE(std::holds_alternative<gp::ContactReact>(a.actors[0].competences[0].contacts.at("ball")));
   EXPECT_EQ(std::get<glm::vec3>(a.actors[0].competences[0].contacts.at("spot")), glm::vec3(1, 0.8f, 2));
+  EXPECT_EQ(a.actors[0].competences[0].params.at("drinking").at("keep_head_still"), 1.0);
+  EXPECT_EQ(a.actors[0].competences[0].contactParams.at("reaching").at("can").at("immediate_probability"), 0.25);
   EXPECT_EQ(a.actors[0].requests[3].target, gp::RequestDesc::None);
   EXPECT_EQ(a.actors[0].requests[4].feature, "interest");
   EXPECT_EQ(a.seed, 18446744073709551615ull);
@@ -226,6 +230,7 @@ TEST(SceneFile, EveryFieldSurvivesSaveAndLoad) {
   EXPECT_EQ(b.objects[0].yaw, -33.3);
   EXPECT_EQ(b.objects[2].ballistic->drag, 0.005);
   EXPECT_EQ(b.actors[0].requests[1].max_looks, 5);
+  EXPECT_EQ(b.actors[0].competences[0], a.actors[0].competences[0]);  // user parameter values survive the round trip
   EXPECT_EQ(b.actors[0].requests[0].min_distance, -1.5);
   EXPECT_EQ(b.actors[0].play[0].rig, "cmu");
   EXPECT_TRUE(b.actors[0].play[0].loop);
@@ -323,6 +328,9 @@ TEST(SceneFile, BadInputsAreRefusedWithFilePathAndReason) {
        "objects[2].ballistic.launch_time: time 21 s is beyond"},
       {"competence beyond the scene", [](json& d) { d["actors"][0]["competences"][0]["time"] = 25; },
        "actors[0].competences[0].time: time 25 s is beyond"},
+      {"competence parameter not a number",
+       [](json& d) { d["actors"][0]["competences"][0]["params"] = {{"drinking", {{"keep_head_still", "yes"}}}}; },
+       "actors[0].competences[0].params.drinking.keep_head_still: expected a number"},
       {"play beyond the scene", [](json& d) { d["actors"][1]["play"] = {{{"time", 20.5}, {"motion", "m.bvh"}}}; },
        "actors[1].play[0].time: time 20.5 s is beyond"},
       {"elevation out of range", [](json& d) { d["objects"][2]["ballistic"]["elevation"] = 95; },
