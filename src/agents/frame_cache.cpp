@@ -1,33 +1,230 @@
 #include "agents/frame_cache.h"
 
 #include <cstdlib>
+#include <cstring>
+#include <stdexcept>
 
 namespace gp {
+namespace {
+
+// Delta coding (see the header). The stream alternates two kinds of run until every segment of the
+// new blob is covered:
+//   varint a; then, over the a segments' bytes (same lengths as the base's), pairs
+//     (varint unchanged, varint literal, literal bytes) until those bytes are covered;
+//   varint m; then m segments whose length differs from the base's: (varint length, bytes).
+// Literal bytes are the new bytes themselves, so decoding is a copy of the base and overwrites.
+
+void putVarint(std::vector<uint8_t>& out, size_t v) {
+  while (v >= 0x80) {
+    out.push_back(static_cast<uint8_t>(v | 0x80));
+    v >>= 7;
+  }
+  out.push_back(static_cast<uint8_t>(v));
+}
+
+struct Cursor {
+  const uint8_t* p;
+  const uint8_t* end;
+  size_t varint() {
+    size_t v = 0;
+    for (int shift = 0; shift < 64; shift += 7) {
+      if (p == end) throw std::logic_error("FrameCache: truncated delta");
+      const uint8_t b = *p++;
+      v |= static_cast<size_t>(b & 0x7f) << shift;
+      if (!(b & 0x80)) return v;
+    }
+    throw std::logic_error("FrameCache: bad varint in delta");
+  }
+  const uint8_t* take(size_t n) {
+    if (static_cast<size_t>(end - p) < n) throw std::logic_error("FrameCache: truncated delta");
+    const uint8_t* q = p;
+    p += n;
+    return q;
+  }
+};
+
+// Bytes from the start of a and b that are equal (up to n), a word at a time.
+size_t equalPrefix(const uint8_t* a, const uint8_t* b, size_t n) {
+  size_t i = 0;
+  while (i + 8 <= n) {
+    uint64_t x, y;
+    std::memcpy(&x, a + i, 8);
+    std::memcpy(&y, b + i, 8);
+    if (x != y) break;
+    i += 8;
+  }
+  while (i < n && a[i] == b[i]) ++i;
+  return i;
+}
+
+// Codes n new bytes against n base bytes as (unchanged, literal) pairs. A literal ends at three
+// equal bytes in a row (a shorter match costs more in run headers than it saves) or at the end.
+void codeAligned(std::vector<uint8_t>& out, const uint8_t* nw, const uint8_t* base, size_t n) {
+  size_t i = 0;
+  while (i < n) {
+    const size_t z = equalPrefix(nw + i, base + i, n - i);
+    i += z;
+    size_t j = i;
+    while (j < n) {
+      if (nw[j] == base[j]) {
+        const size_t run = equalPrefix(nw + j, base + j, std::min<size_t>(3, n - j));
+        if (run == 3 || j + run == n) break;
+      }
+      ++j;
+    }
+    putVarint(out, z);
+    putVarint(out, j - i);
+    out.insert(out.end(), nw + i, nw + j);
+    i = j;
+  }
+}
+
+uint32_t segStart(std::span<const uint32_t> ends, size_t s) { return s == 0 ? 0 : ends[s - 1]; }
+
+void encode(std::vector<uint8_t>& out, const std::vector<uint8_t>& nw, std::span<const uint32_t> nEnds,
+            const std::vector<uint8_t>& base, std::span<const uint32_t> bEnds) {
+  const size_t k = nEnds.size();
+  size_t s = 0;
+  while (s < k) {
+    size_t a = s;
+    while (a < k && nEnds[a] - segStart(nEnds, a) == bEnds[a] - segStart(bEnds, a)) ++a;
+    putVarint(out, a - s);
+    if (a > s) {
+      const uint32_t n0 = segStart(nEnds, s), b0 = segStart(bEnds, s);
+      codeAligned(out, nw.data() + n0, base.data() + b0, nEnds[a - 1] - n0);
+    }
+    size_t m = a;
+    while (m < k && nEnds[m] - segStart(nEnds, m) != bEnds[m] - segStart(bEnds, m)) ++m;
+    putVarint(out, m - a);
+    for (size_t q = a; q < m; ++q) {
+      const uint32_t q0 = segStart(nEnds, q);
+      putVarint(out, nEnds[q] - q0);
+      out.insert(out.end(), nw.begin() + q0, nw.begin() + nEnds[q]);
+    }
+    s = m;
+  }
+}
+
+void decode(std::vector<uint8_t>& out, const std::vector<uint8_t>& code, uint32_t rawSize,
+            const std::vector<uint8_t>& base, std::span<const uint32_t> bEnds) {
+  out.resize(rawSize);
+  Cursor c{code.data(), code.data() + code.size()};
+  const size_t k = bEnds.size();
+  size_t s = 0, o = 0;
+  auto put = [&](const uint8_t* src, size_t n) {
+    if (o + n > out.size()) throw std::logic_error("FrameCache: delta overruns its frame");
+    std::memcpy(out.data() + o, src, n);
+    o += n;
+  };
+  while (s < k) {
+    const size_t a = c.varint();
+    if (a > k - s) throw std::logic_error("FrameCache: delta names more segments than the base has");
+    if (a > 0) {
+      const uint32_t b0 = segStart(bEnds, s), n = bEnds[s + a - 1] - b0;
+      if (o + n > out.size()) throw std::logic_error("FrameCache: delta overruns its frame");
+      std::memcpy(out.data() + o, base.data() + b0, n);
+      size_t i = 0;
+      while (i < n) {
+        i += c.varint();
+        const size_t lit = c.varint();
+        if (i + lit > n) throw std::logic_error("FrameCache: delta literal overruns its run");
+        std::memcpy(out.data() + o + i, c.take(lit), lit);
+        i += lit;
+      }
+      o += n;
+      s += a;
+    }
+    const size_t m = c.varint();
+    if (m > k - s) throw std::logic_error("FrameCache: delta names more segments than the base has");
+    for (size_t q = 0; q < m; ++q) {
+      const size_t len = c.varint();
+      put(c.take(len), len);
+    }
+    s += m;
+    if (a == 0 && m == 0 && s < k) throw std::logic_error("FrameCache: empty run in delta");
+  }
+  if (o != rawSize || c.p != c.end) throw std::logic_error("FrameCache: delta does not match its frame's size");
+}
+
+}  // namespace
 
 FrameCache::FrameCache(size_t budgetBytes, int checkpointInterval)
     : budget_(budgetBytes), interval_(checkpointInterval < 1 ? 1 : checkpointInterval) {}
 
 void FrameCache::resize(int frames) {
   dropFrom(frames);
-  blobs_.resize(static_cast<size_t>(frames));
+  entries_.resize(static_cast<size_t>(frames));
 }
 
+size_t FrameCache::footprint(const Entry& e) const { return e.data.size() + e.segEnds.size() * sizeof(uint32_t); }
+
 void FrameCache::drop(int f) {
-  auto& b = blobs_[f];
-  bytes_ -= b.size();
-  std::vector<uint8_t>().swap(b);
+  Entry& e = entries_[f];
+  if (!e.stored) return;
+  if (e.dependents > 0) {
+    // Frames coded against this one lie after it, within one checkpoint interval (which only grows).
+    std::vector<int> deps;
+    for (auto it = cached_.upper_bound(f); it != cached_.end() && *it < f + interval_; ++it)
+      if (entries_[*it].base == f) deps.push_back(*it);
+    for (int d : deps) drop(d);
+  }
+  if (e.base >= 0) {
+    --entries_[e.base].dependents;
+    --deltas_;
+  }
+  bytes_ -= footprint(e);
+  rawBytes_ -= e.rawSize;
+  e = Entry{};
   cached_.erase(f);
   evictable_.erase(f);
 }
 
-void FrameCache::store(int frame, std::vector<uint8_t>&& blob, int shownFrame) {
-  if (frame < 0 || frame >= static_cast<int>(blobs_.size())) return;
+void FrameCache::store(int frame, std::vector<uint8_t>&& blob, int shownFrame, std::span<const uint32_t> segmentEnds) {
+  if (frame < 0 || frame >= static_cast<int>(entries_.size())) return;
   if (has(frame)) drop(frame);
-  bytes_ += blob.size();
-  blobs_[frame] = std::move(blob);
+  const uint32_t whole[1] = {static_cast<uint32_t>(blob.size())};
+  std::span<const uint32_t> ends = segmentEnds.empty() ? std::span<const uint32_t>(whole) : segmentEnds;
+  if (ends.back() != blob.size()) throw std::logic_error("FrameCache::store: segment ends do not cover the blob");
+
+  Entry e;
+  e.rawSize = static_cast<uint32_t>(blob.size());
+  e.stored = true;
+  const int b = frame - frame % interval_;
+  if (b != frame && has(b) && entries_[b].base < 0 && entries_[b].segEnds.size() == ends.size()) {
+    std::vector<uint8_t> code;
+    code.reserve(blob.size() / 4 + 16);
+    encode(code, blob, ends, entries_[b].data, entries_[b].segEnds);
+    if (code.size() < blob.size()) {
+      e.data.assign(code.begin(), code.end());  // exact size: the reserve above over-allocates
+      e.base = b;
+      ++entries_[b].dependents;
+      ++deltas_;
+    }
+  }
+  if (e.base < 0) {
+    e.data = std::move(blob);
+    e.segEnds.assign(ends.begin(), ends.end());
+  }
+  bytes_ += footprint(e);
+  rawBytes_ += e.rawSize;
+  entries_[frame] = std::move(e);
   cached_.insert(frame);
   if (!isCheckpoint(frame)) evictable_.insert(frame);
   enforce(shownFrame);
+}
+
+std::span<const uint8_t> FrameCache::view(int frame, std::vector<uint8_t>& scratch) const {
+  const Entry& e = entries_[frame];
+  if (e.base < 0) return e.data;
+  const Entry& b = entries_[e.base];
+  decode(scratch, e.data, e.rawSize, b.data, b.segEnds);
+  return scratch;
+}
+
+std::vector<uint8_t> FrameCache::get(int frame) const {
+  std::vector<uint8_t> scratch;
+  const auto v = view(frame, scratch);
+  return std::vector<uint8_t>(v.begin(), v.end());
 }
 
 void FrameCache::dropFrom(int frame) {
@@ -50,10 +247,8 @@ void FrameCache::enforce(int shownFrame) {
   if (budget_ == 0) return;
   while (bytes_ > budget_) {
     if (evictable_.empty()) {
-      if (cached_.size() <= 1 || interval_ > (1 << 28)) {
-        // A single frame larger than the budget: keep nothing but what was just asked for.
-        if (cached_.size() <= 1) return;
-      }
+      // A single frame larger than the budget: keep nothing but what was just asked for.
+      if (cached_.size() <= 1 || interval_ > (1 << 28)) return;
       interval_ *= 2;
       for (int f : cached_)
         if (!isCheckpoint(f)) evictable_.insert(f);

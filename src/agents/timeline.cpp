@@ -136,17 +136,29 @@ void Timeline::deliver(Agent& agent, CommBase& comm) {
   --deliverDepth_;
 }
 
-std::vector<uint8_t> Timeline::snapshot() const {
+std::vector<uint8_t> Timeline::snapshot(std::vector<uint32_t>* segmentEnds) const {
   std::vector<uint8_t> blob;
   blob.reserve(stats_.lastBlobBytes + 64);
   StateWriter w(blob);
-  for (const CommBase* c : stateful_) c->saveState(w);
-  for (const auto& a : agents_) a->saveState(w);
+  // One segment per writer, so the cache can compare a frame with its base writer by writer.
+  if (segmentEnds) segmentEnds->clear();
+  auto cut = [&] {
+    if (segmentEnds) segmentEnds->push_back(static_cast<uint32_t>(w.size()));
+  };
+  for (const CommBase* c : stateful_) {
+    c->saveState(w);
+    cut();
+  }
+  for (const auto& a : agents_) {
+    a->saveState(w);
+    cut();
+  }
+  if (blob.size() > UINT32_MAX) throw Error("a frame's state is larger than 4 GB");
   return blob;
 }
 
 void Timeline::load(int frame) {
-  const auto& blob = cache_.get(frame);
+  const auto blob = cache_.view(frame, loadScratch_);
   StateReader r(blob.data(), blob.size());
   for (CommBase* c : stateful_) c->loadState(r, frame);
   for (const auto& a : agents_) a->loadState(r);
@@ -189,9 +201,9 @@ void Timeline::computeNext() {
   ++stats_.framesComputed;
   if (stats_.firstComputed < 0 || f < stats_.firstComputed) stats_.firstComputed = f;
   stats_.lastComputed = std::max(stats_.lastComputed, f);
-  auto blob = snapshot();
+  auto blob = snapshot(&segmentEnds_);
   stats_.lastBlobBytes = blob.size();
-  cache_.store(f, std::move(blob), f);
+  cache_.store(f, std::move(blob), f, segmentEnds_);
   if (f >= validEnd_) validEnd_ = f + 1;
 }
 

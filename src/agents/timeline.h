@@ -101,7 +101,7 @@ class Timeline final : public CommHost, public RandomSource {
   void computeNext();          // computes frame_ + 1 from the loaded state of frame_
   void load(int frame);        // restores a cached frame
   void bringTo(int frame);     // loads the state of a frame < validEnd (cached, or replayed)
-  std::vector<uint8_t> snapshot() const;
+  std::vector<uint8_t> snapshot(std::vector<uint32_t>* segmentEnds = nullptr) const;
 
   double fps_;
   int length_;
@@ -111,6 +111,8 @@ class Timeline final : public CommHost, public RandomSource {
   std::vector<CommBase*> comms_, stateful_, beginFrame_;
   bool listsDirty_ = true;
   FrameCache cache_;
+  std::vector<uint8_t> loadScratch_;     // a delta-coded frame decoded for loading
+  std::vector<uint32_t> segmentEnds_;    // the segments of the last snapshot
   int frame_ = -1;
   bool loadedValid_ = false;  // the live state is that of frame_ and is current
   int validEnd_ = 0;

@@ -1,0 +1,135 @@
+// FrameCache's delta coding: every frame reads back bit for bit whatever its relation to its base,
+// similar frames take a fraction of their size, and evicting or dropping never leaves a frame that
+// cannot be decoded.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "agents/frame_cache.h"
+
+namespace gp {
+namespace {
+
+// A blob of three segments: a slowly changing "pose" of floats, a list whose length varies, and a
+// block of parameters that never changes.
+struct Frame {
+  std::vector<uint8_t> blob;
+  std::vector<uint32_t> ends;
+};
+
+Frame makeFrame(int f, std::mt19937& rng) {
+  Frame fr;
+  auto put = [&](const void* p, size_t n) {
+    const auto* b = static_cast<const uint8_t*>(p);
+    fr.blob.insert(fr.blob.end(), b, b + n);
+  };
+  for (int j = 0; j < 64; ++j) {
+    const float v = std::sin(0.05f * static_cast<float>(f) + static_cast<float>(j));
+    put(&v, sizeof v);
+  }
+  fr.ends.push_back(static_cast<uint32_t>(fr.blob.size()));
+  const int listLength = 3 + (f / 5) % 4;  // grows and shrinks every few frames
+  for (int j = 0; j < listLength; ++j) {
+    const int32_t id = j * 7;
+    put(&id, sizeof id);
+  }
+  fr.ends.push_back(static_cast<uint32_t>(fr.blob.size()));
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::mt19937 fixed(42);  // the same bytes every frame
+  for (int j = 0; j < 400; ++j) fr.blob.push_back(static_cast<uint8_t>(byte(fixed)));
+  if (f % 3 == 0) fr.blob[fr.blob.size() - 1 - static_cast<size_t>(rng() % 400)] ^= 0x5a;  // a rare change
+  fr.ends.push_back(static_cast<uint32_t>(fr.blob.size()));
+  return fr;
+}
+
+TEST(FrameCacheDelta, EveryFrameReadsBackExactlyAndSimilarFramesTakeLess) {
+  std::mt19937 rng(7);
+  FrameCache cache(0, 16);
+  cache.resize(100);
+  std::vector<std::vector<uint8_t>> want(100);
+  for (int f = 0; f < 100; ++f) {
+    Frame fr = makeFrame(f, rng);
+    want[f] = fr.blob;
+    cache.store(f, std::move(fr.blob), f, fr.ends);
+  }
+  std::vector<uint8_t> scratch;
+  for (int f = 0; f < 100; ++f) {
+    const auto v = cache.view(f, scratch);
+    ASSERT_EQ(std::vector<uint8_t>(v.begin(), v.end()), want[f]) << "frame " << f;
+    EXPECT_EQ(cache.get(f), want[f]);
+  }
+  // 7 checkpoints whole, 93 deltas; the deltas keep little more than the changed floats.
+  EXPECT_EQ(cache.deltaFrames(), 93u);
+  EXPECT_EQ(cache.rawBytes(), [&] { size_t n = 0; for (auto& w : want) n += w.size(); return n; }());
+  EXPECT_LT(static_cast<double>(cache.bytes()), 0.55 * static_cast<double>(cache.rawBytes()));
+}
+
+TEST(FrameCacheDelta, UnsegmentedBlobsAndChangedSizesStillRoundTrip) {
+  FrameCache cache(0, 4);
+  cache.resize(12);
+  std::vector<std::vector<uint8_t>> want(12);
+  for (int f = 0; f < 12; ++f) {
+    std::vector<uint8_t> b(static_cast<size_t>(50 + f * 3), static_cast<uint8_t>(f & 1));
+    b[0] = static_cast<uint8_t>(f);
+    want[f] = b;
+    cache.store(f, std::move(b), f);  // one segment whose length changes every frame
+  }
+  for (int f = 0; f < 12; ++f) EXPECT_EQ(cache.get(f), want[f]) << "frame " << f;
+}
+
+TEST(FrameCacheDelta, DroppingABaseDropsTheFramesCodedAgainstIt) {
+  std::mt19937 rng(3);
+  FrameCache cache(0, 8);
+  cache.resize(40);
+  for (int f = 0; f < 40; ++f) {
+    Frame fr = makeFrame(f, rng);
+    cache.store(f, std::move(fr.blob), f, fr.ends);
+  }
+  // Re-storing frame 16 (a base) must not leave 17..23 decoding against different bytes.
+  std::mt19937 other(99);
+  Frame fr = makeFrame(16, other);
+  fr.blob[0] ^= 0xff;
+  cache.store(16, std::move(fr.blob), 16, fr.ends);
+  for (int f = 17; f < 24; ++f) EXPECT_FALSE(cache.has(f)) << "frame " << f;
+  EXPECT_TRUE(cache.has(15));
+  EXPECT_TRUE(cache.has(24));
+  cache.dropFrom(0);
+  EXPECT_EQ(cache.bytes(), 0u);
+  EXPECT_EQ(cache.rawBytes(), 0u);
+  EXPECT_EQ(cache.deltaFrames(), 0u);
+}
+
+TEST(FrameCacheDelta, UnderABudgetEveryFrameLeftDecodes) {
+  std::mt19937 rng(11);
+  std::vector<std::vector<uint8_t>> want(300);
+  FrameCache cache(20'000, 8);
+  cache.resize(300);
+  for (int f = 0; f < 300; ++f) {
+    Frame fr = makeFrame(f, rng);
+    want[f] = fr.blob;
+    cache.store(f, std::move(fr.blob), f, fr.ends);
+    ASSERT_LE(cache.bytes(), 20'000u);
+  }
+  EXPECT_GT(cache.evictions(), 0u);
+  EXPECT_GT(cache.checkpointInterval(), 8);  // the spacing doubled to fit
+  size_t left = 0;
+  for (int f = 0; f < 300; ++f)
+    if (cache.has(f)) {
+      ++left;
+      EXPECT_EQ(cache.get(f), want[f]) << "frame " << f;
+    }
+  EXPECT_GT(left, 10u);
+}
+
+TEST(FrameCacheDelta, SegmentEndsMustCoverTheBlob) {
+  FrameCache cache;
+  cache.resize(2);
+  const uint32_t ends[] = {3, 5};
+  EXPECT_THROW(cache.store(0, std::vector<uint8_t>(9, 0), 0, ends), std::logic_error);
+  EXPECT_FALSE(cache.has(0));
+}
+
+}  // namespace
+}  // namespace gp
