@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "agents/competence/competence.h"
 #include "comms/comm_bundle.h"
 
 namespace gp {
@@ -352,6 +353,40 @@ void Document::invokeCompetence(const std::string& actorId, const CompetenceInvo
     list.push_back(inv);
   }
   sceneEdit("competence for " + actorId, std::move(after));
+}
+
+double Document::setCompetenceParam(const std::string& actorId, size_t invocation, const std::string& period,
+                                   const std::string& param, const std::string& contact, double value) {
+  const size_t a = actorIndex(actorId);
+  const auto& list = scene_.actors[a].competences;
+  const std::string where = "competence parameter for " + actorId;
+  if (invocation >= list.size())
+    throw Error(where + ": there is no invocation " + std::to_string(invocation) + " (the actor has " +
+                std::to_string(list.size()) + ")");
+  if (!std::isfinite(value)) throw Error(where + ": " + param + ": a non-finite value");
+  const CompetenceInvocationDesc& inv = list[invocation];
+  const Competence c = loadCompetence(resolveAssetPath(scene_, inv.file));
+  const std::string in = inv.file + ", period '" + period + "'";
+  const int pi = c.periodIndex(period);
+  if (pi < 0) throw Error(where + ": the competence " + inv.file + " has no period '" + period + "'");
+  const CompetenceParamSpec* spec = findCompetenceParam(param);
+  if (!spec) throw Error(where + ": the competence " + inv.file + " has no parameter '" + param + "'");
+  if (spec->perContact && contact.empty()) throw Error(where + ": " + param + " is set per contact: name the contact");
+  if (!spec->perContact && !contact.empty()) throw Error(where + ": " + param + " is not a per-contact parameter");
+  if (!contact.empty() && !c.findContact(contact))
+    throw Error(where + ": the competence " + inv.file + " has no contact '" + contact + "'");
+  const ParamConstraint k = c.constraint(pi, param, contact);
+  if (k.fixed)
+    throw Error(where + ": " + param + (contact.empty() ? "" : " (" + contact + ")") + " is fixed by the designer at " +
+                std::to_string(*k.fixed) + " in " + in);
+  double v = std::clamp(k.clampUser(value), k.min.value_or(spec->min), k.max.value_or(spec->max));
+  if (spec->integer) v = std::clamp(std::round(v), std::ceil(k.min.value_or(spec->min)), std::floor(k.max.value_or(spec->max)));
+  std::vector<ActorDesc> after = scene_.actors;
+  CompetenceInvocationDesc& out = after[a].competences[invocation];
+  if (contact.empty()) out.params[period][param] = v;
+  else out.contactParams[period][contact][param] = v;
+  sceneEdit("set " + param + (contact.empty() ? "" : " (" + contact + ")") + " in " + period + " for " + actorId, std::move(after));
+  return v;
 }
 
 void Document::rebuild() {

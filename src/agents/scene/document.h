@@ -78,6 +78,16 @@ class Document {
   // outside the scene or a contact naming an unknown object; a competence file that cannot be
   // used is reported by the rebuilt Simulation, and then nothing changes either.
   void invokeCompetence(const std::string& actorId, const CompetenceInvocationDesc& invocation);
+  // The animator's value of a secondary-action parameter of one of the actor's competence
+  // invocations (5.7's per-period sliders), stored in that invocation's `params` (contact empty) or
+  // `contact_params` (a per-contact parameter). `invocation` indexes ActorDesc.competences. The
+  // value is kept inside the designer's range for the period (ParamConstraint::clampUser; the
+  // parameter's own range where the designer gave no bound; whole-number parameters rounded).
+  // Throws gp::Error (changing nothing) on an unknown actor, invocation, period, parameter or
+  // contact, a per-contact parameter without a contact (or a contact for one that is not), a
+  // non-finite value, or a parameter the designer fixed in that period. Returns the value stored.
+  double setCompetenceParam(const std::string& actorId, size_t invocation, const std::string& period,
+                            const std::string& param, const std::string& contact, double value);
 
   bool canUndo() const { return done_ > 0; }
   bool canRedo() const { return done_ < history_.size(); }
