@@ -27,6 +27,8 @@ struct ViewOptions {
   bool recover = false;         // restore the recovery copy without asking
   std::string competence;       // the active competence file
   bool designer = false;        // open the competence designer at start
+  bool invokeDialog = false;    // open the invoke dialog at start (needs --competence)
+  std::string dump;             // on closing, the per-frame dump of what the window computed
 };
 
 int preview(const RenderSource& src, const ViewOptions& o, const std::string& why) {
@@ -117,6 +119,8 @@ int runView(ViewOptions o) {
       o.viewer.logEvents, o.autosaveSeconds);
   if (!o.competence.empty()) model.chooseCompetence(o.competence);
   if (o.designer) model.openDesigner();
+  if (o.invokeDialog) model.openInvokeDialog();
+  model.dumpOnClose(o.dump);
   try {
     return gui::runViewer(model, o.viewer);
   } catch (const gui::DisplayUnavailable& e) {
@@ -142,6 +146,8 @@ GP_COMMAND("view", "Open the viewer on a scene (without a display: render a shor
                  ->check(CLI::NonNegativeNumber);
              sub.add_option("--competence", o->competence, "The active competence, e.g. motions/competences/drink.json (also the Competence menu)");
              sub.add_flag("--designer", o->designer, "Open the competence designer at start");
+             sub.add_flag("--invoke-dialog", o->invokeDialog, "Open the invoke dialog at start (for the first actor and --competence)");
+             sub.add_option("--dump", o->dump, "On closing, write the per-frame dump (JSON lines) of every frame as the window computed it");
              sub.add_flag("--recover", o->recover, "Restore the recovery copy left by a session that died, without asking");
              return [o] { return runView(*o); };
            });

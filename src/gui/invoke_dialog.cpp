@@ -117,9 +117,16 @@ void InvokeDialog::contactsSection(int frame) {
         L("contact." + a.name + ".objects");
       }
     } else if (c.kind == 1) {
-      ImGui::SetNextItemWidth(260);
-      ImGui::InputFloat3("x y z (m)", c.position, "%.2f");
-      L("contact." + a.name + ".xyz");
+      // Three fields (x, y, z, m, world), each its own widget so each can be clicked and typed.
+      const char* axes[] = {"x", "y", "z"};
+      for (int k = 0; k < 3; ++k) {
+        if (k) ImGui::SameLine();
+        ImGui::SetNextItemWidth(70);
+        ImGui::InputFloat(axes[k], &c.position[k], 0, 0, "%.2f");
+        L("contact." + a.name + "." + axes[k]);
+      }
+      ImGui::SameLine();
+      ImGui::TextDisabled("m");
     } else {
       ImGui::TextDisabled("where it was in the motion");
     }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 
 #include "agents/competence/competence.h"
 #include <cmath>
@@ -43,25 +44,39 @@ SceneViewerModel::SceneViewerModel(Document& doc, DrawerFactory drawers, bool lo
 
 SceneViewerModel::~SceneViewerModel() { bg_.reset(); }  // the worker stops before the members go
 
+void SceneViewerModel::windowLayout(const std::string& name, int windowFrames) {
+  if (!log_ || windowFrames < 2) return;
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  char line[256];
+  std::snprintf(line, sizeof line, "layout: %s %.0f %.0f %.0f %.0f", name.c_str(), lo.x, lo.y, hi.x, hi.y);
+  std::string& last = laidOutDesigner_[name];
+  if (last == line) return;
+  last = line;
+  std::printf("%s\n", line), std::fflush(stdout);
+}
+
 void SceneViewerModel::openDesigner() {
   if (!designer_)
     designer_ = std::make_unique<CompetenceDesignerWindow>(
-        [this](const std::string& name) {
-          // Logged from the window's second frame on, again whenever a widget moves (the lists
-          // above it grow as the designer works); scripts take the latest line.
-          if (!log_ || designerFrames_ < 2) return;
-          const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-          char line[256];
-          std::snprintf(line, sizeof line, "layout: %s %.0f %.0f %.0f %.0f", name.c_str(), lo.x, lo.y, hi.x, hi.y);
-          std::string& last = laidOutDesigner_[name];
-          if (last == line) return;
-          last = line;
-          std::printf("%s\n", line), std::fflush(stdout);
-        },
+        [this](const std::string& name) { windowLayout(name, designerFrames_); },
         [this](const std::string& what) {
           if (!what.empty()) logged("designer: " + what);
         });
   designer_->open = true;
+}
+
+void SceneViewerModel::openInvokeDialog() {
+  guarded([&] {
+    if (actor_.empty()) throw Error("invoke: select an actor first (click it)");
+    if (competenceFile_.empty()) throw Error("invoke: choose a competence in the Competence menu first");
+    if (!invokeDialog_)
+      invokeDialog_ = std::make_unique<InvokeDialog>(
+          doc_, [this](const std::string& name) { windowLayout(name, invokeFrames_); },
+          [this](const std::string& what) { logged("invoke dialog: " + what); }, [this] { return simLock(); });
+    invokeDialog_->show(actor_, competenceFile_);
+    invokeFrames_ = 0;
+    logged("invoke dialog for " + actor_ + " (" + competenceFile_ + ")");
+  });
 }
 
 void SceneViewerModel::chooseCompetence(const std::string& file) {
@@ -149,6 +164,13 @@ void SceneViewerModel::update(int currentFrame, double budgetSeconds) {
     doc_.computeSlice(currentFrame, budgetSeconds);
     maxWait_ = std::max(maxWait_, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
+  if (log_) {
+    // For scripts: where an edit staled the timeline from, and when it is whole again.
+    const int ready = framesReady();
+    if (loggedReady_ >= 0 && ready < loggedReady_) std::printf("stale: frames from %d\n", ready), std::fflush(stdout);
+    if (ready == frameCount() && loggedReady_ != ready) std::printf("computed: all %d frames\n", ready), std::fflush(stdout);
+    loggedReady_ = ready;
+  }
   if (autosave_ > 0 && !recoveryPending_) {
     const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
     guarded([&] {
@@ -158,6 +180,21 @@ void SceneViewerModel::update(int currentFrame, double budgetSeconds) {
 }
 
 void SceneViewerModel::closing() {
+  if (!dumpPath_.empty()) {
+    guarded([&] {
+      auto lock = simLock();
+      // The frames still stale are computed first; the rest come from the timeline's cache, as shown.
+      while (doc_.framesReady() < doc_.scene().frames) doc_.computeSlice(doc_.scene().frames - 1, 1.0);
+      std::ofstream out(dumpPath_, std::ios::binary | std::ios::trunc);
+      if (!out) throw Error(dumpPath_ + ": cannot open the dump file for writing");
+      for (int f = 0; f < doc_.scene().frames; ++f) {
+        doc_.sim().timeline().goTo(f);
+        out << doc_.sim().frameRecord().dump() << '\n';
+      }
+      if (!out.flush()) throw Error(dumpPath_ + ": writing the dump failed");
+      logged("dump written to " + dumpPath_);
+    });
+  }
   if (recoveryPending_) return;  // never answered: keep the copy for next time
   guarded([&] {
     if (doc_.dirty()) doc_.writeRecovery(), logged("unsaved work kept in " + Document::recoveryPath(doc_.path()));
@@ -193,6 +230,11 @@ void SceneViewerModel::recoveryPrompt() {
 }
 
 void SceneViewerModel::buildFrame(int frame, render::RenderScene& scene, render::CameraTargets& cameras) {
+  if (designer_ && designer_->previewing()) {
+    // The clip being designed, in the motion frame, instead of the scene (Figure 5.7).
+    guarded([&] { designer_->buildPreview(scene, cameras); });
+    return;
+  }
   // Only frames already computed are drawn (the first one is computed if need be), so drawing
   // never waits on the simulation.
   const int ready = framesReady();
@@ -290,10 +332,57 @@ PhysicalObject* SceneViewerModel::objectOfPick(uint32_t pickId) const {
   return all[pickId - 1];
 }
 
+bool SceneViewerModel::draggable(uint32_t pickId) const { return designer_ && designer_->isSphere(pickId); }
+
+std::optional<render::Camera> SceneViewerModel::takeCameraRequest() {
+  const bool now = designer_ && designer_->previewing();
+  const bool ended = wasPreviewing_ && !now;
+  wasPreviewing_ = now;
+  if (ended && !doc_.scene().cameras.empty()) {
+    // Back from the designer's clip to the scene: the scene's first camera again.
+    const CameraDesc& d = doc_.scene().cameras.front();
+    render::Camera c;
+    c.eye = d.position, c.target = d.target, c.fovyDeg = static_cast<float>(d.fov_deg);
+    return c;
+  }
+  return designer_ ? designer_->takeCameraRequest() : std::nullopt;
+}
+
+uint64_t SceneViewerModel::pickLayoutRevision() const {
+  return designer_ ? designer_->viewRevision() * 2 + (designer_->previewing() ? 1 : 0) : 0;
+}
+
 void SceneViewerModel::onClick(int frame, int button, const std::optional<render::PickHit>& hit,
                                const std::optional<glm::vec3>& ground) {
   (void)button;
+  if (designer_ && designer_->previewing()) return;  // the view shows the designer's clip: no scene objects to click
   auto lock = simLock();
+  if (!tryFile_.empty() && hit) {
+    // "Try on an object": the competence being designed, invoked on this object by the selected
+    // actor at this frame, its first contact with points (the one the hands reach for) taking it.
+    if (const PhysicalObject* o = objectOfPick(hit->pickId); o && o->id() != actor_) {
+      const std::string file = std::exchange(tryFile_, std::string());
+      guarded([&] {
+        if (actor_.empty()) throw Error("try: the scene has no actor to try the competence");
+        const Competence c = loadCompetence(file);
+        std::string contact;
+        for (const ContactArg& a : c.contacts)
+          if (contact.empty() && !a.secondary()) contact = a.name;
+        if (contact.empty() && !c.contacts.empty()) contact = c.contacts.front().name;
+        if (contact.empty()) throw Error("try: the competence has no contact to give the object to");
+        CompetenceInvocationDesc inv;
+        inv.time = frame / doc_.scene().fps;
+        inv.file = file;
+        inv.contacts[contact] = o->id();
+        doc_.invokeCompetence(actor_, inv);
+        lock.unlock();
+        chooseCompetence(file);
+        logged("designer: tried " + file + " on " + o->id() + " as " + contact + " (" + actor_ + ", frame " +
+               std::to_string(frame) + "); play to see it");
+      });
+      return;
+    }
+  }
   if (!hit && ground && addingDestinations_ && !actor_.empty()) {
     guarded([&] {
       doc_.addDestination(actor_, *ground);
@@ -321,6 +410,14 @@ void SceneViewerModel::onClick(int frame, int button, const std::optional<render
 }
 
 bool SceneViewerModel::dragStart(int frame, const render::PickHit& hit) {
+  if (designer_ && designer_->previewing()) {
+    const auto p = designer_->spherePosition(hit.pickId);
+    if (!p) return false;
+    designerDrag_ = hit.pickId;
+    designerDragHeight_ = p->y;
+    designerDragMoved_ = false;
+    return true;
+  }
   auto lock = simLock();
   PhysicalObject* o = objectOfPick(hit.pickId);
   if (!o) return false;
@@ -332,6 +429,15 @@ bool SceneViewerModel::dragStart(int frame, const render::PickHit& hit) {
 
 void SceneViewerModel::dragTo(int frame, const glm::vec3& ground) {
   (void)frame;
+  if (designerDrag_) {
+    // On the horizontal plane through the sphere, keeping the offset from where it was grabbed.
+    const auto p = designer_ ? designer_->spherePosition(designerDrag_) : std::nullopt;
+    if (!p) return;
+    if (!designerDragMoved_) designerDragOffset_ = *p - glm::vec3(ground.x, p->y, ground.z);
+    designerDragMoved_ = true;
+    designer_->dragSphere(designerDrag_, glm::vec3(ground.x, designerDragHeight_, ground.z) + designerDragOffset_);
+    return;
+  }
   if (dragObject_.empty()) return;
   auto lock = simLock();
   // The object keeps its offset from the ground point first grabbed (the cursor is usually on its
@@ -349,6 +455,12 @@ void SceneViewerModel::dragTo(int frame, const glm::vec3& ground) {
 
 void SceneViewerModel::dragEnd(int frame) {
   (void)frame;
+  if (designerDrag_) {
+    if (designerDragMoved_ && designer_) designer_->dragSphereEnd(designerDrag_);
+    designerDrag_ = 0;
+    designerDragMoved_ = false;
+    return;
+  }
   auto lock = simLock();
   if (dragMoved_) {
     const PhysicalObject* o = doc_.sim().world().find(dragObject_);
@@ -398,6 +510,7 @@ void SceneViewerModel::drawMenus() {
     for (const std::string& f : files)
       if (ImGui::MenuItem(f.c_str(), nullptr, f == competenceFile_)) chooseCompetence(f);
     ImGui::Separator();
+    if (ImGui::MenuItem("Invoke dialog...", nullptr, false, !competenceFile_.empty() && !actor_.empty())) openInvokeDialog();
     if (ImGui::MenuItem("Designer...")) openDesigner();
     ImGui::EndMenu();
   }
@@ -558,6 +671,13 @@ void SceneViewerModel::actorMenu(int frame) {
     ImGui::CloseCurrentPopup();
   if (competenceMenu("React to approaching objects for a contact", frame, [] { return ContactArgDesc(ContactReact{}); }, "react"))
     ImGui::CloseCurrentPopup();
+  if (competenceFile_.empty()) {
+    disabledItem("Invoke with coordinates and parameters...", "choose a competence in the Competence menu first");
+  } else if (ImGui::MenuItem("Invoke with coordinates and parameters...")) {
+    openInvokeDialog();
+    ImGui::CloseCurrentPopup();
+  }
+  layout("action.Invoke dialog");
 }
 
 void SceneViewerModel::drawWindows(int currentFrame) {
@@ -600,6 +720,15 @@ void SceneViewerModel::drawWindows(int currentFrame) {
   if (designer_ && designer_->open) {
     ++designerFrames_;
     designer_->draw();
+    if (std::string f = designer_->takeTryRequest(); !f.empty()) {
+      tryFile_ = f;
+      status_ = "click an object to try " + f + " on it (" + (actor_.empty() ? std::string("no actor") : actor_) + ")";
+      if (log_) std::printf("edit: designer: try %s: click an object\n", f.c_str()), std::fflush(stdout);
+    }
+  }
+  if (invokeDialog_ && invokeDialog_->open) {
+    ++invokeFrames_;
+    invokeDialog_->draw(currentFrame);
   }
   // A status line over the view's bottom-left corner: the selection and the last edit.
   ImGui::SetNextWindowPos(ImVec2(8, io.DisplaySize.y - 110), ImGuiCond_Always);

@@ -16,6 +16,7 @@
 #include "agents/scene/background_compute.h"
 #include "agents/scene/document.h"
 #include "gui/competence_designer_window.h"
+#include "gui/invoke_dialog.h"
 #include "gui/viewer_model.h"
 
 namespace gp::gui {
@@ -51,16 +52,28 @@ class SceneViewerModel : public ViewerModel {
   bool dragStart(int frame, const render::PickHit& hit) override;
   void dragTo(int frame, const glm::vec3& ground) override;
   void dragEnd(int frame) override;
+  // The competence designer's spheres in the main view (CompetenceDesignerWindow::buildPreview).
+  bool draggable(uint32_t pickId) const override;
+  float dragHeight() const override { return designerDrag_ ? designerDragHeight_ : 0.0f; }
+  std::optional<render::Camera> takeCameraRequest() override;
+  uint64_t pickLayoutRevision() const override;
   // Closing with unsaved work leaves a fresh recovery copy (nothing is lost by closing without
   // saving); closing clean removes the copy, unless the restore question was never answered.
   void closing() override;
 
   const std::string& selectedActor() const { return actor_; }
+  // On closing, the per-frame dump (docs/dump-format.md) of every frame as this window computed
+  // it - frames kept from before an edit included - is written to `path` (scripts compare it with
+  // a straight `geppetto simulate`). Empty: none.
+  void dumpOnClose(std::string path) { dumpPath_ = std::move(path); }
   // The active competence (the Competence menu, or --competence): the file as scenes name it
   // (e.g. "motions/competences/drink.json"); the object and actor menus invoke it.
   void chooseCompetence(const std::string& file);
   // Opens the competence designer's window (the Competence menu's "Designer...").
   void openDesigner();
+  // Opens the invoke dialog (Figure 5.8a) for the selected actor and the active competence (the
+  // Competence menu's "Invoke dialog...", the actor menu). Shows an error when there is neither.
+  void openInvokeDialog();
   // Exclusive access to the simulation (an empty lock when not threaded). Tests and callers that
   // read the Document's simulation while the window runs take it.
   std::unique_lock<std::mutex> simLock() { return bg_ ? bg_->lock() : std::unique_lock<std::mutex>(); }
@@ -86,6 +99,8 @@ class SceneViewerModel : public ViewerModel {
   };
   std::string focusNow() const;  // under the simulation lock, the timeline at the drawn frame
   int loggedFrame_ = -1;
+  int loggedReady_ = -1;   // framesReady when last logged (stale/computed lines)
+  std::string dumpPath_;
   std::string loggedFocus_;
   void keep(int frame, Drawn d);  // into the hand-over cache (any thread)
   void actorMenu(int frame);
@@ -122,6 +137,17 @@ class SceneViewerModel : public ViewerModel {
   std::string competenceFile_;    // e.g. "motions/competences/drink.json"; "" none
   std::unique_ptr<CompetenceDesignerWindow> designer_;
   int designerFrames_ = 0;
+  std::unique_ptr<InvokeDialog> invokeDialog_;
+  int invokeFrames_ = 0;
+  bool wasPreviewing_ = false;       // the view showed the designer's clip last frame
+  uint32_t designerDrag_ = 0;        // the designer's sphere being dragged (0: none)
+  float designerDragHeight_ = 0;     // m
+  bool designerDragMoved_ = false;
+  glm::vec3 designerDragOffset_{0.0f};
+  std::string tryFile_;              // "Try on an object": the competence the next object click invokes
+  // A window's widget rectangle for scripts, from the window's second frame on and again whenever
+  // it moves (lists above it grow); scripts take the latest line.
+  void windowLayout(const std::string& name, int windowFrames);
   std::map<std::string, std::string> laidOutDesigner_;  // widget -> its last layout line
   std::vector<std::string> competenceContacts_;
   // Frames the worker drew (hook) or the UI drew itself, by frame; the last one shown stands in

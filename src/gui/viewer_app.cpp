@@ -110,10 +110,18 @@ class App {
       if (selected_ != 0 && it.pickId == selected_) it.highlighted = true;
     scene_.grid = scene_.grid && grid_;
     scene_.overlays &= overlays_;
+    if (const auto c = model_.takeCameraRequest()) {
+      orbit_ = render::orbitFromCamera(*c);
+      cameraSpec_.clear();
+    }
     handleViewInput();
     scene_.camera = cameraSpec_.empty() ? render::orbitCamera(orbit_)
                                         : render::chooseCamera(cameraSpec_, targets_, render::orbitCamera(orbit_));
     if (opt_.logEvents && !layoutLogged_) logLayout();
+    if (opt_.logEvents && layoutLogged_ && model_.pickLayoutRevision() != pickRevision_) {
+      pickRevision_ = model_.pickLayoutRevision();
+      logPicks();
+    }
 
     // Draw the 3D view between the menu bar and the timeline, then the interface over it.
     int fbW = 0, fbH = 0, winW = 0, winH = 0;
@@ -125,7 +133,7 @@ class App {
     ImGui::Render();
     renderer_.draw(scene_, vw, vh, vx, vy);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (lastFrame && !opt_.screenshotPath.empty()) screenshot(fbW, fbH);
+    if ((lastFrame || quit_) && !opt_.screenshotPath.empty()) screenshot(fbW, fbH);  // Ctrl+Q ends here too
     glfwSwapBuffers(win_);
     return !quit_;
   }
@@ -165,16 +173,17 @@ class App {
         dragButton_ = b;
         // A left press on the selected item may start moving it (the model decides).
         modelDrag_ = false;
-        if (b == 0 && !io.KeyShift && selected_ != 0) {
+        if (b == 0 && !io.KeyShift) {
           const auto hit = pickAt(io.MouseClickedPos[0]);
-          if (hit && hit->pickId == selected_) modelDrag_ = model_.dragStart(playback_.frame(), *hit);
+          if (hit && ((selected_ != 0 && hit->pickId == selected_) || model_.draggable(hit->pickId)))
+            modelDrag_ = model_.dragStart(playback_.frame(), *hit);
           if (modelDrag_ && opt_.logEvents) std::printf("drag: start id %u\n", hit->pickId), std::fflush(stdout);
         }
       }
     if (dragButton_ >= 0 && modelDrag_) {
       const bool dragging = io.MouseDragMaxDistanceSqr[dragButton_] > 9.0f;
       if (dragging && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f))
-        if (const auto g = groundAt(io.MousePos)) model_.dragTo(playback_.frame(), *g);
+        if (const auto g = groundAt(io.MousePos, model_.dragHeight())) model_.dragTo(playback_.frame(), *g);
       if (io.MouseReleased[dragButton_]) {
         if (!dragging) click(dragButton_, io.MouseClickedPos[dragButton_]);
         model_.dragEnd(playback_.frame());
@@ -211,8 +220,9 @@ class App {
     picker.build(scene_);
     return picker.pick(viewCamera(), glm::vec2(mouse.x, mouse.y) - viewOrigin(), glm::ivec2(viewSize()));
   }
-  std::optional<glm::vec3> groundAt(ImVec2 mouse) const {
-    return render::hitGroundPlane(render::screenRay(viewCamera(), glm::vec2(mouse.x, mouse.y) - viewOrigin(), glm::ivec2(viewSize())));
+  std::optional<glm::vec3> groundAt(ImVec2 mouse, float height = 0.0f) const {
+    return render::hitGroundPlane(render::screenRay(viewCamera(), glm::vec2(mouse.x, mouse.y) - viewOrigin(), glm::ivec2(viewSize())),
+                                  height);
   }
 
   void click(int button, ImVec2 mouse) {
@@ -357,16 +367,21 @@ class App {
     if (layoutFrames_ == 1) {
       const glm::vec2 o = viewOrigin(), s = viewSize();
       std::printf("layout: view %.0f %.0f %.0f %.0f\n", o.x, o.y, o.x + s.x, o.y + s.y);
-      // Where each pickable thing is on screen (its bounding box's centre), for scripts to click.
-      std::map<uint32_t, Bounds> byId;
-      for (const auto& it : scene_.items)
-        if (it.pickId != 0) byId[it.pickId].add(it);
-      for (const auto& [id, b] : byId)
-        if (const auto px = render::projectToPixel(viewCamera(), (b.lo + b.hi) * 0.5f, glm::ivec2(s)))
-          std::printf("layout: pick %u %.0f %.0f\n", id, px->x + o.x, px->y + o.y);
-      std::fflush(stdout);
+      logPicks();
+      pickRevision_ = model_.pickLayoutRevision();
     }
     layoutLogged_ = ++layoutFrames_ >= 2;
+  }
+  // Where each pickable thing is on screen (its bounding box's centre), for scripts to click.
+  void logPicks() {
+    const glm::vec2 o = viewOrigin(), s = viewSize();
+    std::map<uint32_t, Bounds> byId;
+    for (const auto& it : scene_.items)
+      if (it.pickId != 0) byId[it.pickId].add(it);
+    for (const auto& [id, b] : byId)
+      if (const auto px = render::projectToPixel(viewCamera(), (b.lo + b.hi) * 0.5f, glm::ivec2(s)))
+        std::printf("layout: pick %u %.0f %.0f\n", id, px->x + o.x, px->y + o.y);
+    std::fflush(stdout);
   }
 
   void screenshot(int w, int h) {
@@ -396,6 +411,7 @@ class App {
   uint32_t overlays_ = render::kAllOverlays;
   bool grid_ = true, showHelp_ = false, quit_ = false, layoutLogged_ = false;
   int layoutFrames_ = 0;
+  uint64_t pickRevision_ = 0;
   uint32_t selected_ = 0;
   int dragButton_ = -1;
   bool modelDrag_ = false;  // the left drag in progress moves an item (the model's), not the camera

@@ -47,6 +47,19 @@ class ViewerModel {
   }
   virtual void dragTo(int frame, const glm::vec3& ground) { (void)frame, (void)ground; }
   virtual void dragEnd(int frame) { (void)frame; }
+  // A handle the model moves without it being selected first (a left press on it starts a drag).
+  virtual bool draggable(uint32_t pickId) const {
+    (void)pickId;
+    return false;
+  }
+  // The height (m) of the horizontal plane dragTo's point is on while a drag is in progress (0:
+  // the ground; a handle in the air is dragged at its own height).
+  virtual float dragHeight() const { return 0.0f; }
+  // A camera the view should move to, taken once (the mouse orbits on from there).
+  virtual std::optional<render::Camera> takeCameraRequest() { return std::nullopt; }
+  // Changes when pickable items move other than by playback: with --log-events the viewer then
+  // logs the "layout: pick" lines again (scripts take the latest).
+  virtual uint64_t pickLayoutRevision() const { return 0; }
   // The window is closing (normally: a crash never gets here, which is what autosave is for).
   virtual void closing() {}
 };

@@ -4,6 +4,8 @@
 # the place-holder and a left-hand contact point, type a file name, save; then a scene invoking the
 # saved file on a can simulates and the actor runs it.
 # Exits 77 (skipped) when Xvfb or xdotool is missing.
+# On the way, the contact's sphere is dragged in the main view (which shows the clip), and the saved
+# contact position is checked to have moved.
 # Usage: e2e_view_designer.sh GEPPETTO_BINARY [OUTPUT_DIR]
 set -u
 bin="$1"
@@ -34,6 +36,18 @@ sleep 0.5  # the widgets below move; their new layout lines come next frame
 click_layout "$win" "$out/log.txt" designer.add_contact
 wait_for "$out/log.txt" "edit: designer: contact can" || exit 1
 sleep 0.5  # the widgets below move; their new layout lines come next frame
+# The main view shows the clip with the place-holder (pick 1) and the contact can (pick 2) as
+# spheres: drag the contact's sphere 120 pixels to the right (+x from the designer's camera).
+# Its place is logged again after the contact was added (the first "pick 2" was the scene's actor).
+after=$(grep -n "edit: designer: contact can" "$out/log.txt" | head -1 | cut -d: -f1)
+for _ in $(seq 1 100); do tail -n +"$after" "$out/log.txt" | grep -q '^layout: pick 2 ' && break; sleep 0.1; done
+read -r x y <<<"$(tail -n +"$after" "$out/log.txt" | grep '^layout: pick 2 ' | tail -1 | awk '{print $4, $5}')"
+[ -n "$x" ] || { echo "no sphere for the contact can"; exit 1; }
+xdotool mousemove --window "$win" "$x" "$y"; sleep 0.3
+xdotool mousedown --window "$win" 1; sleep 0.3
+for i in 1 2 3 4 5 6; do xdotool mousemove --window "$win" $(( x + 20 * i )) "$y"; sleep 0.2; done
+xdotool mouseup --window "$win" 1; sleep 0.5
+wait_for "$out/log.txt" "edit: designer: moved contact can to" || exit 1
 click_layout "$win" "$out/log.txt" designer.add_point
 wait_for "$out/log.txt" "edit: designer: contact point left_hand on can" || exit 1
 sleep 0.5  # the widgets below move; their new layout lines come next frame
@@ -50,6 +64,11 @@ python3 - "$out" <<'PY' || exit 1
 import json, sys
 out = sys.argv[1]
 c = json.load(open(out + "/mine.json"))
+# The contact was added at the place-holder (0.3, 0.9, 0.4) and its sphere dragged to the right at
+# its height: the saved position moved along +x, not up or down.
+p = c["contacts"][0]["position"]
+assert c["contacts"][0]["name"] == "can" and p[0] > 0.3 + 0.1 and abs(p[1] - 0.9) < 1e-3, "the contact did not move: %r" % p
+print("PASS: the dragged contact saved at %r" % p)
 s = json.load(open(out + "/scene.json"))
 s["frames"] = 150
 s["actors"][0]["competences"] = [{"time": 0.2, "file": out + "/mine.json", "contacts": {"can": "can"}}]
