@@ -203,6 +203,18 @@ class Comm final : public CommBase {
     has_ = true;
     notify();
   }
+  // Continuous list comms (a frame's event list): appends one element in place, so a frame with n
+  // appends costs n, not n^2 copies of the list. Delivered like set().
+  template <class E>
+    requires std::is_same_v<T, std::vector<E>>
+  void append(const E& e) {
+    assert(host_->computing() && "agents write comms only while a frame is computed");
+    assert(kind_ == CommKind::Continuous && "append only to a continuous comm");
+    if (!isFiniteValue(e)) fail("a non-finite value (NaN or infinity) was written");
+    value_.push_back(e);
+    has_ = true;
+    notify();
+  }
   // Keyed layering: an agent takes the quantity over from the keys (value unchanged until it writes).
   void hold(uint32_t holder) {
     assert(kind_ == CommKind::Keyed);

@@ -22,9 +22,7 @@ EventLog::EventLog(CommBundle& root)
 }
 
 void EventLog::add(const Event& e) {
-  std::vector<Event> v = *comm_.ptr();
-  v.push_back(e);
-  comm_.set(v);
+  comm_.append(e);
 }
 
 }  // namespace gp

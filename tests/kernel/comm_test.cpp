@@ -221,6 +221,36 @@ TEST(CommErrors, NoNaNReachesAComm) {
   EXPECT_TRUE(std::isfinite(c.get()));
 }
 
+// A transient list (a frame's events): appends build this frame's list, each is delivered, the list
+// starts empty again next frame, restoring a frame restores its list, and a NaN element is refused.
+TEST(CommContinuous, AppendBuildsThisFramesListAndRefusesNaN) {
+  Timeline t({.length = 10});
+  auto& list = t.root().addContinuous<std::vector<double>>("events", std::vector<double>{});
+  list.setTransient(true);
+  auto& seen = t.root().addContinuous<int>("seen", 0);
+  t.add<Writer>("w", [&](const FrameContext& f) {
+    for (int i = 0; i <= f.frame % 3; ++i) list.append(10.0 * f.frame + i);
+    if (f.frame == 8) list.append(std::nan(""));
+  });
+  struct Counter final : public Agent {
+    Counter(Comm<std::vector<double>>& l, Comm<int>& s) : Agent("counter"), l_(l), s_(s) { l.subscribe(*this); }
+    Phase phase() const override { return Phase::Behaviour; }
+    void advanceFrame(const FrameContext&) override {}
+    void paramChanged(CommBase&) override { s_.set(static_cast<int>(l_.ptr()->size())); }
+    Comm<std::vector<double>>& l_;
+    Comm<int>& s_;
+  };
+  t.add<Counter>(list, seen);
+  t.goTo(5);
+  EXPECT_EQ(*list.ptr(), (std::vector<double>{50, 51, 52}));
+  EXPECT_EQ(seen.get(), 3);  // every append was delivered
+  t.goTo(6);
+  EXPECT_EQ(*list.ptr(), (std::vector<double>{60}));  // a new frame starts from the empty list
+  t.goTo(4);
+  EXPECT_EQ(*list.ptr(), (std::vector<double>{40, 41}));  // restored from the cache
+  EXPECT_THROW(t.goTo(8), Error);
+}
+
 TEST(CommErrors, FrameBeyondTheSceneIsAnErrorAndKeepsTheCache) {
   Timeline t({.length = 10});
   t.root().addContinuous<int>("x", 0);
