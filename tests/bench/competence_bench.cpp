@@ -16,25 +16,39 @@ namespace {
 
 std::string repo(const char* p) { return std::string(GEPPETTO_SOURCE_DIR) + "/" + p; }
 
-void BM_PlainPlayback(benchmark::State& state) {
-  auto prep = gp::loadPreparedCompetence(repo("motions/competences/drink.json"));
+// Each contact moved by 20 cm from where the motion has it (a primary contact of a catch or a drink
+// is then still within reach, so the adapted motion is the one a user sees).
+std::vector<glm::vec3> movedContacts(const gp::PreparedCompetence& prep) {
+  std::vector<glm::vec3> moved;
+  for (const auto& c : prep.competence.contacts) moved.push_back(c.position + glm::vec3(0.12f, 0.08f, 0.14f));
+  return moved;
+}
+
+// Table 7.1 "motion (playback only), per frame": sampling the competence's clip.
+void BM_PlainPlayback(benchmark::State& state, const char* file) {
+  auto prep = gp::loadPreparedCompetence(repo(file));
   gp::Pose pose;
   double t = 0;
+  const double length = prep->clip->duration();
   for (auto _ : state) {
     prep->clip->sample(static_cast<float>(t), pose);
     benchmark::DoNotOptimize(pose.rotation.data());
-    t = t > 5.0 ? 0 : t + 1.0 / 30;
+    t = t > length ? 0 : t + 1.0 / 30;
   }
 }
-BENCHMARK(BM_PlainPlayback);
+BENCHMARK_CAPTURE(BM_PlainPlayback, catch, "motions/competences/catch.json");
+BENCHMARK_CAPTURE(BM_PlainPlayback, drink, "motions/competences/drink.json");
 
-void BM_CompetenceFrame(benchmark::State& state) {
-  auto prep = gp::loadPreparedCompetence(repo("motions/competences/drink.json"));
+// Table 7.1 "competence, per frame": the clip adapted to moved contacts and blended in as the action
+// layer; its overhead over playback is the difference of the two rows.
+void BM_CompetenceFrame(benchmark::State& state, const char* file) {
+  auto prep = gp::loadPreparedCompetence(repo(file));
   const gp::Skeleton s = gp::Skeleton::mannequin();
-  std::vector<glm::vec3> moved = {glm::vec3(0.25f, 1.11f, 0.15f), glm::vec3(-0.6f, 0, 1.5f)};  // the test scene's can
+  const std::vector<glm::vec3> moved = movedContacts(*prep);
   gp::Pose pose, base = gp::Pose::rest(s);
   std::vector<gp::RigidTransform> joints;
   double t = 0;
+  const double length = prep->clip->duration();
   for (auto _ : state) {
     prep->adapter->adapt(t, moved, pose, joints);
     gp::PoseLayer l{gp::BodyPose::fromPose(pose, gp::RigidTransform{}), 1.0f};
@@ -42,14 +56,17 @@ void BM_CompetenceFrame(benchmark::State& state) {
     gp::RigidTransform root;
     gp::blendPoseLayer(s, l, out, root);
     benchmark::DoNotOptimize(out.rotation.data());
-    t = t > 5.0 ? 0 : t + 1.0 / 30;
+    t = t > length ? 0 : t + 1.0 / 30;
   }
 }
-BENCHMARK(BM_CompetenceFrame);
+BENCHMARK_CAPTURE(BM_CompetenceFrame, catch, "motions/competences/catch.json");
+BENCHMARK_CAPTURE(BM_CompetenceFrame, drink, "motions/competences/drink.json");
 
-void BM_CompetenceStart(benchmark::State& state) {
-  auto prep = gp::loadPreparedCompetence(repo("motions/competences/shelf.json"));
-  std::vector<glm::vec3> moved = {glm::vec3(-0.4f, 0.85f, 0.3f), glm::vec3(0.36f, 0.0f, 0.48f)};
+// Table 7.1 "preprocessing": everything a competence does when it starts (the entry and exit times
+// of windowed contact points, the shelf's two) plus its first adapted frame.
+void BM_CompetenceStart(benchmark::State& state, const char* file) {
+  auto prep = gp::loadPreparedCompetence(repo(file));
+  const std::vector<glm::vec3> moved = movedContacts(*prep);
   gp::Pose pose;
   std::vector<gp::RigidTransform> joints;
   for (auto _ : state) {
@@ -58,20 +75,8 @@ void BM_CompetenceStart(benchmark::State& state) {
     benchmark::DoNotOptimize(pose.rotation.data());
   }
 }
-BENCHMARK(BM_CompetenceStart)->Unit(benchmark::kMicrosecond);
-
-// The drinking competence has no windowed points: starting it is its first adapted frame.
-void BM_CompetenceStartNoWindows(benchmark::State& state) {
-  auto prep = gp::loadPreparedCompetence(repo("motions/competences/drink.json"));
-  std::vector<glm::vec3> moved = {glm::vec3(0.25f, 1.11f, 0.15f), glm::vec3(-0.6f, 0, 1.5f)};
-  gp::Pose pose;
-  std::vector<gp::RigidTransform> joints;
-  for (auto _ : state) {
-    gp::MotionAdapter a(prep->clip, prep->competence);
-    a.adapt(0.0, moved, pose, joints);
-    benchmark::DoNotOptimize(pose.rotation.data());
-  }
-}
-BENCHMARK(BM_CompetenceStartNoWindows)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CompetenceStart, catch, "motions/competences/catch.json")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CompetenceStart, shelf, "motions/competences/shelf.json")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CompetenceStart, drink, "motions/competences/drink.json")->Unit(benchmark::kMicrosecond);
 
 }  // namespace

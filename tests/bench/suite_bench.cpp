@@ -3,6 +3,7 @@
 // measured table. Every row runs in one process so ratios between rows hold on a noisy machine.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "agents/scene/simulation.h"
@@ -36,14 +37,34 @@ void advance(benchmark::State& st, const SceneDescription& scene) {
   st.counters["actors"] = static_cast<double>(scene.actors.size());
   st.counters["objects"] = static_cast<double>(sim.world().size());
   st.counters["blob_bytes"] = static_cast<double>(sim.timeline().stats().lastBlobBytes);
-  if (!scene.actors.empty())
-    st.counters["cache_bytes_per_actor_frame"] =
-        static_cast<double>(sim.timeline().stats().lastBlobBytes) / static_cast<double>(scene.actors.size());
+  if (!scene.actors.empty()) {
+    // What the cache holds (checkpoints whole, other frames delta-coded), and what it would hold
+    // uncoded, per actor and cached frame.
+    const FrameCache& c = sim.timeline().cache();
+    const double actorFrames = static_cast<double>(scene.actors.size()) * static_cast<double>(std::max<size_t>(1, c.framesCached()));
+    st.counters["cache_bytes_per_actor_frame"] = static_cast<double>(c.bytes()) / actorFrames;
+    st.counters["raw_bytes_per_actor_frame"] = static_cast<double>(c.rawBytes()) / actorFrames;
+  }
 }
 
 // Table 7.1 "walk scene without actor": the street's world alone.
 void BM_StreetWithoutActor(benchmark::State& st) { advance(st, street(false)); }
 BENCHMARK(BM_StreetWithoutActor)->Unit(benchmark::kMicrosecond);
+
+// Table 7.1 "walk motion (curve following only)": one actor walking a four-point spline through an
+// empty world - the walk generator, the mannequin and an attention manager with nothing to look at.
+SceneDescription curveOnly() {
+  SceneDescription s;
+  s.fps = 25;
+  s.frames = 500;
+  ActorDesc a;
+  a.id = "walker";
+  a.destinations = {{0, 0, 6}, {4, 0, 10}, {8, 0, 6}, {8, 0, -2}};
+  s.actors.push_back(a);
+  return s;
+}
+void BM_WalkCurveFollowing(benchmark::State& st) { advance(st, curveOnly()); }
+BENCHMARK(BM_WalkCurveFollowing)->Unit(benchmark::kMicrosecond);
 
 // The street with its actors and every agent that exists so far.
 void BM_StreetWithActors(benchmark::State& st) { advance(st, street(true)); }
