@@ -11,6 +11,7 @@
 
 #include "agents/navigation/fielder.h"
 #include "agents/random.h"
+#include "navigation_test_util.h"
 #include "walk_test_util.h"
 
 namespace gp {
@@ -99,6 +100,70 @@ TEST(Fielder, StandsStillUntilTheBallIsAboveTheEye) {
   EXPECT_NEAR(glm::length(f.generator().body().p), 0.0f, 1e-4f);
   EXPECT_GT(f.eyeHeight(), 1.4f);
   EXPECT_LT(f.eyeHeight(), 1.8f);
+}
+
+// Scene 9 in a scene (assets/scenes/nav_fielder.json): the navigation agent fields the ball on the
+// mannequin. Over the scene's launch and a few others made from it (the launch turned and its
+// speed changed; CI 4 launches, 10 with GEPPETTO_FULL=1): the eyes (the dump's head effector) come
+// within 0.5 m of the ball as it falls through their height, and the gaze tracks the ball
+// throughout - from the frame after the launch (an immediate request is served on the next frame)
+// to that moment the attention focus is the ball in at least 95 % of frames, and, while the ball is
+// farther than 0.5 m from the eyes, the gaze ray (gaze_dir from the head effector) points within
+// 5 degrees of it in at least 95 % of frames and never more than 15 degrees away.
+TEST(Fielder, SceneTheGazeTracksTheBallToTheCatch) {
+  const SceneDescription base = navtest::sceneFile("nav_fielder.json");
+  const int n = std::getenv("GEPPETTO_FULL") ? 10 : 4;
+  int caught = 0;
+  for (int i = 0; i < n; ++i) {
+    SceneDescription s = base;
+    auto& b = *s.objects[0].ballistic;
+    b.azimuth += i % 3 == 1 ? -4.0 : i % 3 == 2 ? 4.0 : 0.0;  // deg
+    b.speed += 0.5 * (i / 3);                               // m/s
+    Simulation sim(s);
+    const auto recs = navtest::run(sim);
+    auto vec = [](const nlohmann::json& a) { return glm::vec3(a[0].get<float>(), a[1].get<float>(), a[2].get<float>()); };
+    auto ballAt = [&](size_t f) { return vec(recs[f]["objects"]["ball"]["position"]); };
+    auto eyeAt = [&](size_t f) { return vec(recs[f]["actors"]["fred"]["effectors"]["head"]); };
+    size_t launch = 0, cross = 0;
+    for (size_t f = 1; f < recs.size() && !launch; ++f)
+      if (glm::length(ballAt(f) - ballAt(f - 1)) > 0.01f) launch = f;
+    ASSERT_GT(launch, 0u) << "launch " << i;
+    bool above = false;
+    float miss = 1e9f;
+    for (size_t f = launch; f < recs.size() && !cross; ++f) {
+      above = above || ballAt(f).y > eyeAt(f).y;
+      if (above && f > launch && ballAt(f - 1).y >= eyeAt(f - 1).y && ballAt(f).y < eyeAt(f).y) {
+        cross = f;
+        const float a0 = ballAt(f - 1).y - eyeAt(f - 1).y, a1 = ballAt(f).y - eyeAt(f).y;
+        const float a = a0 / std::max(1e-6f, a0 - a1);
+        miss = glm::length(glm::mix(ballAt(f - 1), ballAt(f), a) - glm::mix(eyeAt(f - 1), eyeAt(f), a));
+      }
+    }
+    ASSERT_GT(cross, launch) << "launch " << i << ": the ball never came down through the eyes' height";
+    int onBall = 0, aimed = 0, frames = 0, far = 0;
+    float worst = 0;
+    for (size_t f = launch + 1; f <= cross; ++f) {
+      ++frames;
+      onBall += navtest::focusObject(recs[f], "fred") == "ball";
+      const glm::vec3 g = vec(recs[f]["actors"]["fred"]["gaze_dir"]);
+      const glm::vec3 to = glm::normalize(ballAt(f) - eyeAt(f));
+      const float deg = glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(g), to), -1.0f, 1.0f)));
+      // Within the catch radius the direction to the ball is no longer a thing to aim at.
+      if (glm::length(ballAt(f) - eyeAt(f)) <= 0.5f) continue;
+      ++far;
+      aimed += deg <= 5.0f;
+      worst = std::max(worst, deg);
+    }
+    std::printf("launch %d: eyes %.2f m from the ball at eye height; focus on the ball %d/%d frames, gaze within 5 deg "
+                "%d/%d frames beyond 0.5 m (worst %.1f deg)\n", i, miss, onBall, frames, aimed, far, worst);
+    caught += miss <= 0.5f;
+    EXPECT_GE(onBall * 100, frames * 95) << "launch " << i << ": the focus left the ball";
+    EXPECT_GE(aimed * 100, far * 95) << "launch " << i << ": the gaze ray strayed from the ball";
+    EXPECT_LT(worst, 15.0f) << "launch " << i;
+    // Standing still after the catch.
+    EXPECT_LT(recs.back()["actors"]["fred"]["speed"].get<double>(), 0.05) << "launch " << i;
+  }
+  EXPECT_GE(caught * 10, n * 8) << caught << " of " << n << " caught";
 }
 
 }  // namespace

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "agents/body/pose_layer.h"
+#include "agents/navigation/navigation_agent.h"
+#include "agents/navigation/step_over.h"
 #include "navigation_test_util.h"
 
 namespace gp {
@@ -116,82 +119,115 @@ TEST(NavigationScenes, SideOnLateStopsTracksAndResumes) {
 namespace gp {
 namespace {
 
+// The feet seen the way the step-over planner defines its crossing (step_over.h): each foot's
+// centre (the midpoint of heel and toe tip of its sole, footSolePoints) and lowest sole point, from
+// the walk pose layer the navigation agent publishes, and the walk generator's planted foot.
+struct FeetTrack {
+  std::vector<int> planted;             // per frame: 0 left, 1 right
+  std::vector<float> centreZ[2], lowY[2], lowZmin[2], lowZmax[2];
+};
+FeetTrack trackFeet(Simulation& sim, const std::string& actor) {
+  FeetTrack t;
+  const auto* nav = dynamic_cast<const NavigationAgent*>(sim.timeline().findAgent("navigation." + actor));
+  const Skeleton& sk = nav->walker().cycle().skeleton();
+  const Actor* a = sim.findActor(actor);
+  const auto& layer = static_cast<const Comm<PoseLayer>&>(*a->bundle().child("motion").find("walk"));
+  const auto& planted = static_cast<const Comm<int>&>(*a->bundle().child("walk").find("planted"));
+  std::vector<RigidTransform> world;
+  for (int f = 0; f < sim.timeline().length(); ++f) {
+    sim.timeline().goTo(f);
+    layer.ptr()->pose.worldTransforms(sk, world);
+    t.planted.push_back(*planted.ptr());
+    for (int k = 0; k < 2; ++k) {
+      glm::vec3 q[5];
+      footSolePoints(sk, world, k, q);
+      t.centreZ[k].push_back(0.5f * (q[0].z + q[4].z));
+      float y = 1e9f, z0 = 1e9f, z1 = -1e9f;
+      for (const auto& v : q) {
+        y = std::min(y, v.y);
+        z0 = std::min(z0, v.z);
+        z1 = std::max(z1, v.z);
+      }
+      t.lowY[k].push_back(y);
+      t.lowZmin[k].push_back(z0);
+      t.lowZmax[k].push_back(z1);
+    }
+  }
+  return t;
+}
+
 struct Crossing {
-  int frame = -1;          // first frame the foot's sole point is past the umbrella's centre line
-  int liftOff = -1, landing = -1;
-  float fraction = 0;      // of the stride (lift-off to landing, along z) at the centre line
-  float clearance = 1e9f;  // m, lowest sole point above the top while over the footprint
+  int frame = -1;          // first frame the foot's centre is past the obstacle's centre line
+  int liftOff = -1, landing = -1;  // the foot's swing (the other foot planted), frames
+  float fraction = 0;      // of the stride (centre at lift-off to centre at landing) at the centre line
+  float clearance = 1e9f;  // m, lowest sole point above the top while any sole point is over the footprint
 };
 
-Crossing crossing(const std::vector<nlohmann::json>& recs, const char* foot, float zc, float halfDepth, float top) {
+Crossing crossing(const FeetTrack& t, int foot, float zc, float halfDepth, float top) {
   Crossing c;
-  auto z = [&](size_t i) { return recs[i]["actors"]["anna"]["effectors"][foot][2].get<float>(); };
-  auto y = [&](size_t i) { return recs[i]["actors"]["anna"]["effectors"][foot][1].get<float>(); };
-  for (size_t i = 1; i < recs.size(); ++i)
-    if (z(i) >= zc && z(i - 1) < zc) {
+  const auto& z = t.centreZ[foot];
+  for (size_t i = 1; i < z.size(); ++i)
+    if (z[i] >= zc && z[i - 1] < zc) {
       c.frame = static_cast<int>(i);
       break;
     }
   if (c.frame < 0) return c;
-  size_t a = static_cast<size_t>(c.frame), b = a;
-  while (a > 1 && std::fabs(z(a) - z(a - 1)) > 0.003f) --a;
-  while (b + 1 < recs.size() && std::fabs(z(b + 1) - z(b)) > 0.003f) ++b;
-  c.liftOff = static_cast<int>(a);
-  c.landing = static_cast<int>(b);
-  c.fraction = (zc - z(a)) / std::max(1e-3f, z(b) - z(a));
-  for (size_t i = a; i <= b; ++i)
-    if (std::fabs(z(i) - zc) <= halfDepth + 0.05f) c.clearance = std::min(c.clearance, y(i) - top);
+  int a = c.frame, b = c.frame;
+  while (a > 0 && t.planted[static_cast<size_t>(a - 1)] != foot) --a;
+  while (b + 1 < static_cast<int>(z.size()) && t.planted[static_cast<size_t>(b + 1)] != foot) ++b;
+  // Lift-off: the last frame the foot was planted; landing: the first frame it is planted again.
+  c.liftOff = std::max(0, a - 1);
+  c.landing = std::min(b + 1, static_cast<int>(z.size()) - 1);
+  // Spatially, as the planner places the feet (step_over.h): how far the centre has come from
+  // where it lifted off when it is over the centre line, over the whole stride to where it lands.
+  const float z0 = z[static_cast<size_t>(c.liftOff)], z1 = z[static_cast<size_t>(c.landing)];
+  c.fraction = (zc - z0) / std::max(1e-3f, z1 - z0);
+  for (int f = c.liftOff; f <= c.landing; ++f) {
+    const size_t k = static_cast<size_t>(f);
+    if (t.lowZmax[foot][k] >= zc - halfDepth && t.lowZmin[foot][k] <= zc + halfDepth)
+      c.clearance = std::min(c.clearance, t.lowY[foot][k] - top);
+  }
   return c;
 }
 
-// Scene 2: the umbrella (8 cm high, 12 cm deep at z = 6) is stepped over.
-TEST(NavigationScenes, UmbrellaSteppedOverWithTheThesisClearancesAndTiming) {
+// Scene 2: the umbrella (8 cm high, 12 cm deep at z = 6) is stepped over: the thesis's clearances
+// and crossing timing (lead ~80 %, trail ~35 % of its stride, 6.4.2), and the gaze of 6.4.3 -
+// looked at during the two steps before the crossing, not while crossing.
+TEST(NavigationScenes, UmbrellaSteppedOverWithTheThesisClearancesTimingAndGaze) {
   Simulation sim(navtest::sceneFile("nav_step_over.json"));
   const auto recs = navtest::run(sim);
+  const FeetTrack feet = trackFeet(sim, "anna");
   const auto over = events(recs, "step_over", "anna");
   ASSERT_EQ(over.size(), 1u);
   EXPECT_EQ(over[0].event["object"], "umbrella");
   EXPECT_TRUE(events(recs, "walk_around", "anna").empty());
-  const Crossing l = crossing(recs, "left_foot", 6.0f, 0.06f, 0.08f), r = crossing(recs, "right_foot", 6.0f, 0.06f, 0.08f);
+  const Crossing l = crossing(feet, 0, 6.0f, 0.06f, 0.08f), r = crossing(feet, 1, 6.0f, 0.06f, 0.08f);
   ASSERT_GE(l.frame, 0);
   ASSERT_GE(r.frame, 0);
   const Crossing& lead = l.frame < r.frame ? l : r;
   const Crossing& trail = l.frame < r.frame ? r : l;
+  std::printf("lead %s clearance %.3f fraction %.2f (frames %d-%d), trail clearance %.3f fraction %.2f (frames %d-%d)\n",
+              l.frame < r.frame ? "left" : "right", lead.clearance, lead.fraction, lead.liftOff, lead.landing,
+              trail.clearance, trail.fraction, trail.liftOff, trail.landing);
   EXPECT_GE(lead.clearance, 0.10f);
   EXPECT_LE(lead.clearance, 0.25f);
   EXPECT_GE(trail.clearance, 0.35f);
   EXPECT_LE(trail.clearance, 0.65f);
   EXPECT_NEAR(lead.fraction, 0.80f, 0.10f);
-  // Looked at during the two steps before the lead foot lifts.
+  EXPECT_NEAR(trail.fraction, 0.35f, 0.10f);
+  // Gaze: at least one frame on the umbrella in the two steps before the lead foot lifts off; none
+  // after the crossing has started (the first frame the lead foot is not planted, liftOff + 1, is
+  // when the purge is sent; requests are served on the next frame) until the trail foot has crossed.
   const int step = static_cast<int>(std::lround(25 * 0.5));
-  bool before = false, during = false;
+  int before = 0, during = 0;
   for (int f = std::max(0, lead.liftOff - 2 * step); f < lead.liftOff; ++f)
-    before |= navtest::focusObject(recs[static_cast<size_t>(f)], "anna") == "umbrella";
-  for (int f = lead.frame; f <= trail.frame; ++f) during |= navtest::focusObject(recs[static_cast<size_t>(f)], "anna") == "umbrella";
-  EXPECT_TRUE(before) << "no look at the umbrella in the two steps before crossing";
-  (void)during;  // checked by the disabled test below
+    before += navtest::focusObject(recs[static_cast<size_t>(f)], "anna") == "umbrella";
+  for (int f = lead.liftOff + 2; f <= trail.frame; ++f) during += navtest::focusObject(recs[static_cast<size_t>(f)], "anna") == "umbrella";
+  std::printf("frames on the umbrella: %d in the two steps before, %d while crossing\n", before, during);
+  EXPECT_GT(before, 0) << "no look at the umbrella in the two steps before crossing";
+  EXPECT_EQ(during, 0) << "looking at the umbrella while crossing";
   EXPECT_NEAR(rootOf(recs.back(), "anna").z, 12.0f, 0.6f);
   expectAttentionFirst(recs, "scene 2");
-  std::printf("lead %s clearance %.3f fraction %.2f, trail clearance %.3f fraction %.2f\n", l.frame < r.frame ? "left" : "right",
-              lead.clearance, lead.fraction, trail.clearance, trail.fraction);
-}
-
-// NOT YET PASSING (disabled, issue 6 scene 2): measured at commit time, the trail foot crosses at
-// 25 % of its stride (wanted 35 +- 10 %: its placement comes from the step-over planner), and the
-// look the navigation agent asks for when the step is planned is still on the umbrella while the
-// feet cross (the purge at the lead's crossing removes monitor requests, not a look in progress).
-TEST(NavigationScenes, DISABLED_UmbrellaTrailTimingAndNoLookWhileCrossing) {
-  Simulation sim(navtest::sceneFile("nav_step_over.json"));
-  const auto recs = navtest::run(sim);
-  const Crossing l = crossing(recs, "left_foot", 6.0f, 0.06f, 0.08f), r = crossing(recs, "right_foot", 6.0f, 0.06f, 0.08f);
-  ASSERT_GE(l.frame, 0);
-  ASSERT_GE(r.frame, 0);
-  const Crossing& lead = l.frame < r.frame ? l : r;
-  const Crossing& trail = l.frame < r.frame ? r : l;
-  EXPECT_NEAR(trail.fraction, 0.35f, 0.10f);
-  bool during = false;
-  for (int f = lead.frame; f <= trail.frame; ++f) during |= navtest::focusObject(recs[static_cast<size_t>(f)], "anna") == "umbrella";
-  EXPECT_FALSE(during) << "looking at the umbrella while crossing";
 }
 
 }  // namespace

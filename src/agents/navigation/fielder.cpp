@@ -31,40 +31,50 @@ MannequinFielder::MannequinFielder(std::shared_ptr<const WalkCycle> cycle, const
   lastPos_ = gen_.body().p;
 }
 
-float MannequinFielder::speedLimit() const {
-  const float walkMax = 3.0f * 2.0f * gen_.cycle().speed();
-  return p_.maxSpeed > 0 ? std::min(p_.maxSpeed, walkMax) : walkMax;
+float fielderSpeedLimit(const WalkCycle& c, const FielderParams& p) {
+  const float walkMax = 3.0f * 2.0f * c.speed();
+  return p.maxSpeed > 0 ? std::min(p.maxSpeed, walkMax) : walkMax;
 }
 
-void MannequinFielder::steer(const glm::vec3& v3) {
-  glm::vec2 v(v3.x, v3.z);
+float MannequinFielder::speedLimit() const { return fielderSpeedLimit(gen_.cycle(), p_); }
+
+float fielderEyeHeight(const std::shared_ptr<const WalkCycle>& c) {
+  WalkGenerator g(c ? c : throw Error("fielder: no walk cycle"));
+  g.start({{0, 0}, 0});
+  WalkFrame f;
+  g.frame(f);
+  return eyeOf(g.cycle().skeleton(), f).y;
+}
+
+float steerFielder(WalkGenerator& g, glm::vec2 v, float lim, const FielderParams& p) {
   float speed = glm::length(v);
-  const float lim = speedLimit();
   if (speed > lim) {
     v *= lim / speed;
     speed = lim;
   }
-  requested_ = speed;
-  if (speed < p_.standSpeed) {
-    while (!gen_.destinations().empty()) gen_.removeDestination(0);
-    return;
+  if (speed < p.standSpeed) {
+    while (!g.destinations().empty()) g.removeDestination(0);
+    return speed;
   }
   // Quicker and longer steps together: the walk's speed is clip speed x modifier x extent.
-  const float ratio = speed / std::max(0.05f, gen_.cycle().speed());
+  const float ratio = speed / std::max(0.05f, g.cycle().speed());
   WalkTransforms t;
   t.extentLength = std::clamp(std::sqrt(ratio), 0.5f, 2.0f);
   t.speedModifier = std::clamp(ratio / t.extentLength, 0.1f, 3.0f);
-  gen_.setTransforms(t);
-  const glm::vec2 here = gen_.body().p;
-  const float ahead = std::max(speed * p_.lot.lookahead, p_.destinationAhead * gen_.cycle().stepLength() * t.extentLength);
+  g.setTransforms(t);
+  const glm::vec2 here = g.body().p;
+  const float ahead = std::max(speed * p.lot.lookahead, p.destinationAhead * g.cycle().stepLength() * t.extentLength);
   const glm::vec2 dest = here + v / speed * ahead;
-  if (gen_.destinations().size() == 1)
-    gen_.moveDestination(0, dest);
+  if (g.destinations().size() == 1)
+    g.moveDestination(0, dest);
   else {
-    while (!gen_.destinations().empty()) gen_.removeDestination(0);
-    gen_.addDestination(dest);
+    while (!g.destinations().empty()) g.removeDestination(0);
+    g.addDestination(dest);
   }
+  return speed;
 }
+
+void MannequinFielder::steer(const glm::vec3& v3) { requested_ = steerFielder(gen_, glm::vec2(v3.x, v3.z), speedLimit(), p_); }
 
 void MannequinFielder::advance(const vision::BallObservation& ball, float dt, WalkFrame& out) {
   if (!std::isfinite(dt) || dt < 0) dt = 0.0f;

@@ -52,6 +52,18 @@ class MannequinFielder {
   bool first_ = true;
 };
 
+// One footstep's steering of a fielder (shared by MannequinFielder and the navigation agent's
+// fielding, navigation_agent.h): the desired ground velocity (x, z; m/s) is held to `speedLimit`;
+// below p.standSpeed the path is cleared (the actor stops at its next footfall); else the
+// transforms are set for that speed (speed modifier and transform extent together) and the only
+// destination is put ahead along it. Returns the speed asked for after the limit (m/s).
+float steerFielder(WalkGenerator& g, glm::vec2 desiredVelocity, float speedLimit, const FielderParams& p);
+// The fastest a fielder walks or runs on this cycle (m/s): p.maxSpeed when set, at most speed
+// modifier 3 x transform extent 2 x the clip's speed.
+float fielderSpeedLimit(const WalkCycle& c, const FielderParams& p);
+// The mannequin's standing eye height on this cycle (m above the floor).
+float fielderEyeHeight(const std::shared_ptr<const WalkCycle>& c);
+
 // One launch played out on the mannequin: the ball flown with stepProjectile, the fielder advanced
 // at `dt`, the outcome judged like vision::simulateCatch (caught when the eye is within
 // `catchRadius` of the ball as it comes down through the eye's height).

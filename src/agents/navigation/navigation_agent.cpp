@@ -41,6 +41,7 @@ constexpr float kPathLookahead = 12.0f;  // m: path vision looks this far ahead 
 constexpr float kReportAgain = 1.0f;     // s: a collision confirmed again after this is reported again
 constexpr double kMonitorInterval = 0.8; // s: between the looks at an obstacle passed on
 constexpr double kMonitorMinDistance = 0.5;  // m: the looks end as the obstacle is passed
+constexpr float kCrossingLookAhead = 2.5f;   // m: while stepping over, the gaze goes this far ahead on the path
 
 glm::vec2 xz(glm::vec3 v) { return {v.x, v.z}; }
 glm::vec2 leftOf(glm::vec2 f) { return {f.y, -f.x}; }
@@ -90,7 +91,10 @@ Sweep sweep(const Footprint& fp, glm::vec2 p, glm::vec2 v, float horizon) {
   constexpr int kSamples = 24;
   for (int i = 0; i <= kSamples; ++i) {
     const float t = horizon * static_cast<float>(i) / kSamples;
-    const float d = fp.distanceTo(p - v * t);
+    const glm::vec2 q = p - v * t - fp.centre;
+    const glm::vec2 l{q.x * c + q.y * sn, -q.x * sn + q.y * c};
+    const float dx = std::max(std::fabs(l.x) - fp.halfSize.x, 0.0f), dz = std::max(std::fabs(l.y) - fp.halfSize.y, 0.0f);
+    const float d = std::sqrt(dx * dx + dz * dz);
     if (d < s.distance) {
       s.distance = d;
       s.time = t;
@@ -151,27 +155,35 @@ NavigationAgent::NavigationAgent(Actor& actor, World& world, EventLog& log, cons
   request_.subscribe(*this);
   for (const ParamSpec& p : kWalkingParams) walkingParams_.push_back(&actor.walking().comm(p.name));
   for (const glm::vec3& d : desc.destinations) sceneRoute_.push_back(xz(d));
+  // The scene's own feature (the keyed comm has no value before frame 0).
+  fields_ = desc.features.count("field") && desc.features.at("field") > 0;
+  if (fields_) eyeHeight_ = fielderEyeHeight(cycle_);
   reset();
 }
 
 NavigationAgent::Params NavigationAgent::params() const {
   auto get = [&](const char* name) {
     for (size_t i = 0; i < std::size(kWalkingParams); ++i)
-      if (std::string_view(kWalkingParams[i].name) == name) return num(walkingParams_[i]);
-    return 0.0;
+      if (std::string_view(kWalkingParams[i].name) == name) return i;
+    return std::size(kWalkingParams);
   };
+  static const size_t iSpeed = at("speed_modifier"), iSafe = at("safe_ttc"), iStop = at("stop_ttc"),
+                      iImminent = at("imminent_ttc"), iUpMod = at("speed_up_modifier"), iUpExt = at("speed_up_extent"),
+                      iClear = at("walk_around_clearance"), iAngle = at("collision_angle_tolerance"),
+                      iRight = at("right_bias"), iMax = at("max_speed"), iGating = at("attention_gating");
+  auto get = [&](size_t i) { return i < std::size(kWalkingParams) ? num(walkingParams_[i]) : 0.0; };
   Params p;
-  p.speedModifier = get("speed_modifier");
-  p.safeTtc = get("safe_ttc");
-  p.stopTtc = std::min(get("stop_ttc"), p.safeTtc);
-  p.imminentTtc = get("imminent_ttc");
-  p.speedUpModifier = get("speed_up_modifier");
-  p.speedUpExtent = get("speed_up_extent");
-  p.clearance = get("walk_around_clearance");
-  p.angleTol = get("collision_angle_tolerance");
-  p.rightBias = get("right_bias");
-  p.maxSpeed = get("max_speed");
-  p.gating = get("attention_gating") != 0;
+  p.speedModifier = get(iSpeed);
+  p.safeTtc = get(iSafe);
+  p.stopTtc = std::min(get(iStop), p.safeTtc);
+  p.imminentTtc = get(iImminent);
+  p.speedUpModifier = get(iUpMod);
+  p.speedUpExtent = get(iUpExt);
+  p.clearance = get(iClear);
+  p.angleTol = get(iAngle);
+  p.rightBias = get(iRight);
+  p.maxSpeed = get(iMax);
+  p.gating = get(iGating) != 0;
   p.immediateTtc = *immediateTtc_->ptr();
   p.radius = *radius_->ptr();
   return p;
@@ -188,6 +200,7 @@ void NavigationAgent::reset() {
   focusKind_ = findComm<int>(g, "focus_kind");
   focusObject_ = findComm<int>(g, "focus_object");
   aware_ = findComm<std::vector<int32_t>>(g, "aware");
+  lookSource_ = findComm<int>(g, "look_source");
   walker_.start(keyedStart());
   owners_.clear();
   for (const glm::vec2& d : sceneRoute_) {
@@ -205,10 +218,13 @@ void NavigationAgent::reset() {
   active_ = face_ = arrived_ = wasWalking_ = 0;
   stoppedFor_ = speedingFor_ = -1;
   steppingOver_ = -1;
+  lastLanded_ = -1;
   // Default parameters: keyed comms have no value before frame 0 (the real ones are taken when a
   // step over begins), and the planner's bytes are part of the state.
   std::memset(stepBuf_, 0, sizeof stepBuf_);
   new (stepBuf_) StepOverPlanner(StepOverParams{});
+  std::memset(fieldBuf_, 0, sizeof fieldBuf_);
+  new (fieldBuf_) Fielding{vision::LotFielder(eyeHeight_, FielderParams{}.lot), {}, {}, {}, {}, {}, -1, 0};
   stateText_.clear();
 }
 
@@ -767,10 +783,14 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
     const float v = cycle_->speed() * tr.speedModifier * tr.extentLength;
     if (v > p.maxSpeed) tr.speedModifier *= static_cast<float>(p.maxSpeed) / v;
   }
-  if (!stepper().active()) walker_.setTransforms(tr);  // while stepping over, the planner sets them
+  if (fields_) field(ctx, lastLanded_ >= 0);
+  const bool fieldingNow = fields_ && fielding().phase == 1;
+  // While stepping over the planner sets the transforms; while fielding, the LOT steering does.
+  if (!stepper().active() && !fieldingNow) walker_.setTransforms(tr);
 
   WalkFrame f;
   walker_.advance(active_ ? dt : 0.0f, f);
+  lastLanded_ = f.landed;
   if (active_) {
     const StepOverUpdate u = stepper().update(walker_, f, dt, tr);
     for (const StepOverEvent& e : u.events) {
@@ -787,6 +807,7 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
       }
       if (e.kind == StepOverEvent::Done || e.kind == StepOverEvent::Aborted) steppingOver_ = -1;
     }
+    if (steppingOver_ >= 0 && stepper().phase() == StepOverPhase::Crossing) lookAheadWhileCrossing();
   }
   syncRoute();
   if (active_) {
@@ -815,6 +836,106 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
     layerWeight_ = target > layerWeight_ ? std::min(target, layerWeight_ + rate) : std::max(target, layerWeight_ - rate);
   }
   publish(f, ctx);
+}
+
+// 6.4.3: the actor does not look at the obstacle while stepping over it. The purge as the crossing
+// starts takes away the requests for it; a look in progress (a monitor look, or undirected
+// attention choosing it from the aware list) is replaced by a gaze ahead along the path, where the
+// next steps go - an immediate request, served on the next frame, renewed when that gaze has ended.
+void NavigationAgent::lookAheadWhileCrossing() {
+  const bool onIt = focusKind_ && focusObject_ && focusKind_->hasValue() && *focusKind_->ptr() == 1 &&
+                    *focusObject_->ptr() == steppingOver_;
+  const bool ahead = lookSource_ && lookSource_->hasValue() && *lookSource_->ptr() == static_cast<int>(LookSource::Immediate) &&
+                     focusKind_ && focusKind_->hasValue() && *focusKind_->ptr() == 2;
+  if (!onIt && ahead) return;
+  if (onIt) sendRequest(AttentionRequest::Purge, steppingOver_, false);
+  const PlanarFrame b = walker_.body();
+  const glm::vec2 p = b.p + heading() * kCrossingLookAhead;
+  AttentionRequest r;
+  r.kind = AttentionRequest::Immediate;
+  r.target = AttentionRequest::Location;
+  r.point = glm::vec3(p.x, groundY_, p.y);
+  r.requester = key();
+  r.id = static_cast<uint32_t>(steppingOver_);
+  r.glance = 0;
+  attention_.in.set(r);
+}
+
+// Fielding (3.5.2): the LOT strategy steers the walk while the ball is above the eyes.
+void NavigationAgent::field(const FrameContext& ctx, bool stepStart) {
+  Fielding& fl = fielding();
+  if (fl.phase == 2) return;
+  const float dt = static_cast<float>(ctx.dt);
+  if (fl.ball < 0) {
+    // The nearest moving object the actor would field.
+    float best = 1e30f;
+    for (size_t i = 0; i < world_.size(); ++i) {
+      const PhysicalObject& o = world_.object(static_cast<uint32_t>(i));
+      if (o.index() == actor_.body().index() || !(actor_.seenFeature(o, "field").value_or(0.0) > 0)) continue;
+      const float d = glm::length(o.centre() - eyePosition(actor_));
+      if (d < best) {
+        best = d;
+        fl.ball = static_cast<int32_t>(i);
+      }
+    }
+    if (fl.ball < 0) return;
+  }
+  const PhysicalObject& b = world_.object(static_cast<uint32_t>(fl.ball));
+  // The ball's motion as the eye sees it: velocity and acceleration from its change of position.
+  const glm::vec3 pos = b.centre();
+  const glm::vec3 vel = dt > 0 && fl.phase > 0 ? (pos - fl.lastBall) / dt : glm::vec3(0.0f);
+  const glm::vec3 eye = eyePosition(actor_);
+  if (fl.phase == 0) {
+    const bool moved = ctx.frame > 0 && dt > 0 && glm::length(pos - fl.lastBall) > 0.5f * dt;
+    fl.lastBall = pos;
+    fl.lastEye = eye;
+    if (!moved) return;  // not launched yet
+    // The launch came part way through the frame: its displacement is no velocity to difference
+    // for an acceleration (until two whole frames of flight, gravity is assumed).
+    fl.lastBallVelocity = glm::vec3(0.0f);
+    // Launched: look at it now, and keep looking (a monitor renewed every frame, no minimum distance).
+    sendRequest(AttentionRequest::Immediate, fl.ball, false);
+    AttentionRequest r;
+    r.kind = AttentionRequest::Monitor;
+    r.target = AttentionRequest::Object;
+    r.object = fl.ball;
+    r.requester = key();
+    r.id = static_cast<uint32_t>(fl.ball);
+    r.interval = std::max(1e-3, ctx.dt);
+    attention_.in.set(r);
+    fl.phase = 1;
+    fl.lastPos = walker_.body().p;
+    if (!active_) {
+      walker_.start(PlanarFrame{xz(*actor_.body().position.ptr()), yawOfQuat(*actor_.body().orientation.ptr())});
+      activate();
+    }
+    return;  // the strategy starts with the next frame's observation
+  }
+  const glm::vec3 acc = dt > 0 && fl.phase == 1 && glm::length(fl.lastBallVelocity) > 0 ? (vel - fl.lastBallVelocity) / dt
+                                                                                        : glm::vec3(0, -9.81f, 0);
+  const bool wasEngaged = fl.lot.engaged();
+  const glm::vec2 here = walker_.body().p;
+  if (dt > 0) fl.velocity = (here - fl.lastPos) / dt;
+  fl.lastPos = here;
+  const glm::vec3 want = fl.lot.desiredVelocity(vision::BallObservation{pos, vel, acc}, glm::vec3(here.x, 0, here.y),
+                                                glm::vec3(fl.velocity.x, 0, fl.velocity.y));
+  // One footstep at a time: re-aimed when a step starts, and when the strategy starts.
+  const FielderParams fp;
+  if (fl.lot.engaged() && (!wasEngaged || !walker_.walking() || stepStart)) {
+    steerFielder(walker_, glm::vec2(want.x, want.z), fielderSpeedLimit(*cycle_, fp), fp);
+    owners_.assign(walker_.destinations().size(), -1);
+  }
+  // Down through the eyes' height after rising above it: fielding is over, the actor stops.
+  if (wasEngaged && fl.lastBall.y >= fl.lastEye.y && pos.y < eye.y && vel.y < 0) {
+    fl.phase = 2;
+    while (!walker_.destinations().empty()) walker_.removeDestination(0);
+    owners_.clear();
+    walker_.setTransforms(WalkTransforms{});
+    sendRequest(AttentionRequest::Purge, fl.ball, false);
+  }
+  fl.lastBallVelocity = vel;
+  fl.lastBall = pos;
+  fl.lastEye = eye;
 }
 
 void NavigationAgent::publish(const WalkFrame& f, const FrameContext&) {
@@ -862,7 +983,9 @@ void NavigationAgent::saveState(StateWriter& w) const {
   w.pod(stoppedFor_);
   w.pod(speedingFor_);
   w.pod(steppingOver_);
+  w.pod(lastLanded_);
   w.raw(stepBuf_, sizeof stepBuf_);
+  w.raw(fieldBuf_, sizeof fieldBuf_);
   saveValue(w, stateText_);
 }
 
@@ -884,7 +1007,9 @@ void NavigationAgent::loadState(StateReader& r) {
   r.pod(stoppedFor_);
   r.pod(speedingFor_);
   r.pod(steppingOver_);
+  r.pod(lastLanded_);
   r.raw(stepBuf_, sizeof stepBuf_);
+  r.raw(fieldBuf_, sizeof fieldBuf_);
   loadValue(r, stateText_);
 }
 

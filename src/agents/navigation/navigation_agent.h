@@ -24,7 +24,14 @@
 //    crossed the path or its TTC is negative;
 //  * gaze while navigating (6.4.3): a monitor request for an obstacle when it is first passed on
 //    (minimum distance 0.5 m, so the look ends as it is passed), an immediate gaze when stopping for
-//    it, and a purge of its requests when it has been passed.
+//    it, a purge of its requests as the crossing of a step over starts (and a gaze ahead along the
+//    path while the feet cross, so no look at it goes on) and when it has been passed.
+//  * fielding (3.5.2, fielder.h): an actor whose own feature `field` is > 0 fields the nearest
+//    moving object whose `field` feature (as it sees it) is > 0: while the ball is above its eyes
+//    the LOT strategy steers its walk one footstep at a time (destination and speed at each
+//    footfall); the gaze is asked to track the ball (an immediate look when it is launched, then a
+//    monitor request renewing it every frame) until it comes down through eye height, when the
+//    actor stops and the requests are purged.
 // Step over (6.4, step_over.h) is tried first for a frontal obstacle; with walking.planner on, the
 // global planner (global_planner.h, Recast/Detour over the static geometry at frame 0) inserts
 // intermediate destinations between the route's points.
@@ -43,6 +50,7 @@
 #include "agents/agent.h"
 #include "agents/attention/attention_request.h"
 #include "agents/body/pose_layer.h"
+#include "agents/navigation/fielder.h"
 #include "agents/navigation/global_planner.h"
 #include "agents/navigation/step_over.h"
 #include "agents/navigation/walk_request.h"
@@ -131,6 +139,20 @@ class NavigationAgent final : public Agent {
   void event(EventType type, int32_t object, double value = NAN);
   void sendRequest(AttentionRequest::Kind kind, int32_t object, bool glance);
   void publish(const WalkFrame& f, const FrameContext& ctx);
+  void field(const FrameContext& ctx, bool stepStart);
+  void lookAheadWhileCrossing();
+
+  // Fielding (private state), kept in zeroed storage like the step-over planner: the LOT
+  // strategy's object has padding bytes, and it is snapshot by memcpy.
+  struct Fielding {
+    vision::LotFielder lot;
+    glm::vec3 lastBallVelocity{0.0f};
+    glm::vec3 lastEye{0.0f};
+    glm::vec3 lastBall{0.0f};
+    glm::vec2 lastPos{0.0f}, velocity{0.0f};
+    int32_t ball = -1;
+    int32_t phase = 0;  // 0 waiting for a launch, 1 tracking, 2 done
+  };
 
   Actor& actor_;
   World& world_;
@@ -152,6 +174,7 @@ class NavigationAgent final : public Agent {
   const Comm<double>* radius_;
   const Comm<int>* focusKind_ = nullptr;
   const Comm<int>* focusObject_ = nullptr;
+  const Comm<int>* lookSource_ = nullptr;
   const Comm<std::vector<int32_t>>* aware_ = nullptr;
 
   // Private state (snapshot).
@@ -167,6 +190,9 @@ class NavigationAgent final : public Agent {
   float faceYaw_ = 0;                    // rad
   int32_t active_ = 0, face_ = 0, arrived_ = 0, wasWalking_ = 0, stoppedFor_ = -1, speedingFor_ = -1;
   int32_t steppingOver_ = -1;            // the obstacle being stepped over, or -1
+  int32_t lastLanded_ = -1;              // the foot that landed last frame, or -1
+  alignas(Fielding) unsigned char fieldBuf_[sizeof(Fielding)] = {};
+  Fielding& fielding() { return *reinterpret_cast<Fielding*>(fieldBuf_); }
   // The step-over planner (step_over.h), kept in zeroed storage and snapshot by memcpy: it is
   // trivially copyable and never assigned, so its padding bytes stay deterministic.
   alignas(StepOverPlanner) unsigned char stepBuf_[sizeof(StepOverPlanner)] = {};
@@ -176,6 +202,9 @@ class NavigationAgent final : public Agent {
   // The global planner over the static geometry, built when frame 0 is computed with
   // walking.planner on (derived from the scene, not state).
   std::shared_ptr<const GlobalPlanner> planner_;
+  // Fielding (derived from the scene): the actor fields, its standing eye height (m).
+  bool fields_ = false;
+  float eyeHeight_ = 1.6f;
 };
 
 // Adds the navigation agent of `actor` (the call Simulation makes for each actor, before its
