@@ -2,6 +2,10 @@
 // SpatialGrid: a uniform grid over the ground plane (x, z) answering "objects within r of p" and
 // "objects in this cone" without scanning every object. Each object is stored in every cell its
 // footprint circle overlaps; moving objects are re-filed when they change cell.
+// The cells live in a hash map (which fixes the order queries report objects in); a dense array
+// over the occupied rectangle points at them, so a query's cells are found by indexing instead of
+// hashing (a 15 m query looks at 256 cells). Far-flung cells beyond the array's size cap are found
+// in the map.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +18,8 @@ namespace gp {
 class SpatialGrid {
  public:
   explicit SpatialGrid(float cellSize = 2.0f) : cell_(cellSize) {}  // metres, > 0
+  SpatialGrid(const SpatialGrid& o);
+  SpatialGrid& operator=(const SpatialGrid& o);
 
   // Inserts or moves object `id` (a dense index) with a footprint circle (centre x,z; radius m).
   void update(uint32_t id, glm::vec2 centre, float radius);
@@ -43,23 +49,26 @@ class SpatialGrid {
       return;
     }
     for (int x = x0; x <= x1; ++x)
-      for (int z = z0; z <= z1; ++z) {
-        auto it = cells_.find(key(x, z));
-        if (it == cells_.end()) continue;
-        for (uint32_t id : it->second) test(id);
-      }
+      for (int z = z0; z <= z1; ++z)
+        if (const std::vector<uint32_t>* ids = cellAt(x, z))
+          for (uint32_t id : *ids) test(id);
   }
   // Objects within `r` of `p` whose footprint lies (at least partly) within `halfAngleDeg` of
   // the horizontal direction `dir` (unit, x,z).
   template <class Fn>
   void inCone(glm::vec2 p, glm::vec2 dir, float halfAngleDeg, float r, Fn&& fn) const {
-    const float cosHalf = std::cos(glm::radians(std::min(halfAngleDeg, 180.0f)));
+    const float half = glm::radians(std::min(halfAngleDeg, 180.0f));
+    const float cosHalf = std::cos(half);
+    // A direction this close to the axis is inside whatever the footprint's width (the angle test
+    // below, without its trigonometry): 1e-3 rad is far beyond acos's float rounding.
+    const float cosSure = half > 2e-3f ? std::cos(half - 1e-3f) : 2.0f;
     within(p, r, [&](uint32_t id) {
       const Entry& e = entries_[id];
       const glm::vec2 d = e.centre - p;
       const float dist = glm::length(d);
       if (dist <= e.radius) return fn(id);  // the apex is inside the footprint
       const float c = glm::dot(d, dir) / dist;
+      if (c >= cosSure) return fn(id);
       const float widen = std::asin(std::min(1.0f, e.radius / dist));  // the footprint's angular radius
       if (std::acos(std::clamp(c, -1.0f, 1.0f)) - widen <= std::acos(cosHalf)) fn(id);
     });
@@ -78,10 +87,27 @@ class SpatialGrid {
   int cellOf(float v) const { return static_cast<int>(std::floor(v / cell_)); }
   static int64_t key(int x, int z) { return (static_cast<int64_t>(x) << 32) ^ static_cast<uint32_t>(z); }
   void unfile(uint32_t id);
+  std::vector<uint32_t>& cellForInsert(int x, int z);
+  void eraseCell(int x, int z);
+  void rebuildDense(int x0, int x1, int z0, int z1);
+  const std::vector<uint32_t>* cellAt(int x, int z) const {
+    const int64_t dx = static_cast<int64_t>(x) - denseX0_, dz = static_cast<int64_t>(z) - denseZ0_;
+    if (dx >= 0 && dx < denseW_ && dz >= 0 && dz < denseH_) return dense_[static_cast<size_t>(dx * denseH_ + dz)];
+    if (!outside_) return nullptr;
+    auto it = cells_.find(key(x, z));
+    return it == cells_.end() ? nullptr : &it->second;
+  }
 
   float cell_;
   std::vector<Entry> entries_;
   std::unordered_map<int64_t, std::vector<uint32_t>> cells_;
+  // Dense index: dense_[(x - denseX0_) * denseH_ + (z - denseZ0_)] points at cells_'s vector for
+  // that cell or is null (map nodes never move, so the pointers stay valid until erased).
+  static constexpr int64_t kMaxDenseCells = int64_t(1) << 20;
+  std::vector<std::vector<uint32_t>*> dense_;
+  int denseX0_ = 0, denseZ0_ = 0;
+  int64_t denseW_ = 0, denseH_ = 0;
+  size_t outside_ = 0;  // cells that exist outside the dense rectangle
   std::vector<uint32_t> big_;
   mutable std::vector<uint32_t> seen_;
   mutable uint32_t stamp_ = 0;
