@@ -89,6 +89,8 @@ struct Sweep {
 Sweep sweep(const Footprint& fp, glm::vec2 p, glm::vec2 v, float horizon) {
   Sweep s;
   constexpr int kSamples = 24;
+  // Footprint::distanceTo, with its rotation's sine and cosine taken once instead of per sample.
+  const float c = std::cos(-fp.yaw), sn = std::sin(-fp.yaw);
   for (int i = 0; i <= kSamples; ++i) {
     const float t = horizon * static_cast<float>(i) / kSamples;
     const glm::vec2 q = p - v * t - fp.centre;
@@ -162,7 +164,9 @@ NavigationAgent::NavigationAgent(Actor& actor, World& world, EventLog& log, cons
 }
 
 NavigationAgent::Params NavigationAgent::params() const {
-  auto get = [&](const char* name) {
+  // Each parameter's place in kWalkingParams, found once: scanning the names for every parameter
+  // every frame was a tenth of the agent's time.
+  auto at = [](std::string_view name) {
     for (size_t i = 0; i < std::size(kWalkingParams); ++i)
       if (std::string_view(kWalkingParams[i].name) == name) return i;
     return std::size(kWalkingParams);
@@ -373,7 +377,7 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext&) {
   if (walker_.walking()) {
     const PlanarFrame b = walker_.body();
     const glm::vec2 fwd = heading(), left = leftOf(fwd);
-    const glm::vec3 eye = eyePosition(actor_);
+    const glm::vec3 eye = eyePosition(actor_), gaze = gazeDirection(actor_);
     const float reach = std::min(static_cast<float>(p.radius), kPathLookahead);
     const uint32_t self = actor_.body().index();
     const float speed = walkSpeed();
@@ -384,7 +388,7 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext&) {
       const float along = glm::dot(r, fwd) - fp.halfWidthAlong(fwd);
       if (along <= 0 || along > reach) return;
       if (std::fabs(glm::dot(r, left)) > fp.halfWidthAlong(left) + kBodyRadius + kCorridorMargin) return;
-      if (!vision::inPeripheralVision(eye, gazeDirection(actor_), o.centre())) return;
+      if (!vision::inPeripheralVision(eye, gaze, o.centre())) return;
       now.push_back(static_cast<int32_t>(o.index()));
       if (std::binary_search(inPath_.begin(), inPath_.end(), static_cast<int32_t>(o.index()))) return;
       const float closing = speed - glm::dot(xz(seenVelocity(o)), fwd);
@@ -476,7 +480,14 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
     const glm::vec2 r = fp.centre - b.p;
     const glm::vec2 v = xz(seenVelocity(o)) - fwd * speed;
     if (glm::dot(r, fwd) <= 0) return;
-    const Sweep a = sweep(fp, b.p, v, static_cast<float>(p.imminentTtc));
+    // The sweep can only come within reach if the footprint's circumcircle does: skip it when the
+    // nearest approach of the centre, less that circle's radius, is clearly (1 mm) beyond reach.
+    const float horizon = static_cast<float>(p.imminentTtc);
+    const float reach = kBodyRadius + kMissMargin;
+    const float vv = glm::dot(v, v);
+    const float tc = vv > 0 ? std::clamp(glm::dot(-r, v) / vv, std::min(horizon, 0.0f), std::max(horizon, 0.0f)) : 0.0f;
+    if (glm::length(r + v * tc) - glm::length(fp.halfSize) > reach + 1e-3f) return;
+    const Sweep a = sweep(fp, b.p, v, horizon);
     if (a.time <= 0 || a.distance > kBodyRadius + kMissMargin) return;
     (void)left;
     event(EventType::ImminentInPath, static_cast<int32_t>(o.index()), a.time);
