@@ -269,7 +269,7 @@ TEST(NavigationScenes, FlatFailsAloneAndSucceedsWithThePlanner) {
 // Kochanek-Bartels curve through it bulges towards the door frame and the reactive detours that
 // follow bump the east wall (3 bumps and no arrival measured at commit time, with the 1.6 m opening). Needs the detour points checked
 // against the other static obstacles (or a tension near 1 through hand-placed points).
-TEST(NavigationScenes, DISABLED_FlatSucceedsWithTheHandPlacedPoint) {
+TEST(NavigationScenes, FlatSucceedsWithTheHandPlacedPoint) {
   const FlatRun point = flat("nav_flat_waypoint.json");
   EXPECT_EQ(point.bumps, 0);
   EXPECT_TRUE(point.arrived);

@@ -513,9 +513,37 @@ bool NavigationAgent::plannedAround(const PhysicalObject& o) const {
          !(o.feature("step_over").value_or(0.0) > 0);
 }
 
+// How close the path the actor is walking (the walk generator's curve from where the body is, for
+// `ahead` metres along it) comes to a footprint (m). The straight line ahead is not where the actor
+// goes when its curve bends - through a doorway, say, past the wall beside it.
+static float pathClearance(const WalkGenerator& walker, const Footprint& fp, float ahead) {
+  const KochanekBartelsSpline& s = walker.path();
+  if (!walker.walking() || s.points().size() < 2) return -1.0f;
+  const float t0 = s.nearestParameter(walker.body().p);
+  glm::vec2 prev = s.point(t0);
+  float best = fp.distanceTo(prev), along = 0.0f;
+  for (float t = t0; t < s.maxParameter() && along < ahead;) {
+    t = std::min(s.maxParameter(), t + 0.05f);
+    const glm::vec2 q = s.point(t);
+    along += glm::length(q - prev);
+    prev = q;
+    best = std::min(best, fp.distanceTo(q));
+  }
+  return best;
+}
+
 void NavigationAgent::passOn(int32_t object, float ttc, bool imminent, const Params& p, const FrameContext& ctx) {
-  if (plannedAround(world_.object(static_cast<uint32_t>(object)))) return;
+  const PhysicalObject& obj = world_.object(static_cast<uint32_t>(object));
+  if (plannedAround(obj)) return;
   Threat* t = findThreat(object);
+  if (!t && glm::length(xz(seenVelocity(obj))) < kStillSpeed) {
+    // A still obstacle the planned path keeps clear of (by the room the actor wants) is no
+    // collision: the straight-line tests above judge the heading, not the bending path.
+    const Footprint fp = objectFootprint(obj);
+    const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(obj, p.clearance));
+    const float ahead = std::min(kPathLookahead, glm::length(fp.centre - walker_.body().p) + 2.0f);
+    if (pathClearance(walker_, fp, ahead) > kBodyRadius + room) return;
+  }
   if (t && !imminent && static_cast<float>(ctx.time) - t->reported > kReportAgain) {
     event(EventType::CollisionPredicted, object, ttc);  // confirmed again by a later fixation
     t->reported = static_cast<float>(ctx.time);
