@@ -58,6 +58,24 @@ TEST(CompetenceCatch, AnActorLookingTheOtherWayDoesNotCatchIt) {
   }
 }
 
+// Only an object on a collision course is reacted to (5.6.2; the constant-bearing collision
+// detector of 3.5.1 on the fixated ball): the same throw 2 m to her left is seen and looked at,
+// but its bearing changes, so she does not try to catch it.
+TEST(CompetenceCatch, ABallThatWillLandBesideHerIsNotReactedTo) {
+  const auto d = test::runScene(scene("competence_catch_wide.json"));
+  EXPECT_EQ(test::eventFrame(d, "competence_start", "kim"), -1);
+  int aware = 0, fixated = 0;
+  for (const auto& r : d) {
+    const json& a = r["actors"]["kim"];
+    for (const auto& e : a.value("aware", json::array())) aware += e == "ball";
+    fixated += a["focus"].is_object() && a["focus"].value("object", "") == "ball" && r["frame"].get<int>() > 15;
+    EXPECT_EQ(a["competence"].value("phase", ""), "reacting") << r["frame"];
+  }
+  EXPECT_GT(aware, 30) << "she saw it";
+  EXPECT_GT(fixated, 5) << "she looked at it in flight";
+  EXPECT_LT(std::fabs(v3(d.back()["objects"]["ball"]["position"]).x - 2.0f), 0.05f) << "it landed beside her";
+}
+
 TEST(CompetenceShelf, LooksAtTheBallPickingItUpAndAtTheShelfPuttingItDown) {
   const auto d = test::runScene(scene("competence_shelf.json"));
   const int start = test::eventFrame(d, "competence_start", "lee");

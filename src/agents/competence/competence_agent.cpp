@@ -6,13 +6,17 @@
 #include <map>
 #include <mutex>
 
+#include "agents/attention/attention_manager.h"
 #include "agents/attention/peripheral_vision.h"
 #include "agents/body/motion_library.h"
 #include "agents/competence/handle_action.h"
+#include "agents/navigation/obstacle_avoidance.h"
 #include "agents/navigation/walk_request.h"
 #include "agents/scene/simulation.h"
 #include "agents/timeline.h"
 #include "comms/error.h"
+#include "world/vision/collision_detector.h"
+#include "world/vision/occlusion_test.h"
 
 namespace gp {
 
@@ -22,7 +26,9 @@ constexpr double kFadeIn = 0.2;    // s, the action layer's fade in from what wa
 constexpr double kFadeOut = 0.3;   // s, and out at the motion's end
 constexpr double kFaceForwardDeg = 2.0;  // deg, the head counts as facing forward within this
 constexpr float kFallAccel = 9.81f;  // m/s^2, gravity, for the predicted catch point of a reacted-to object
-constexpr float kCollisionCourse = 1.0f;  // m, closest approach that counts as a collision course
+constexpr float kCollisionCourse = 1.0f;  // m, closest approach that confirms a collision course
+constexpr float kMinFixation = 0.2f;      // s, a fixation shorter than this is not judged (as the navigation agent)
+constexpr float kMaxFixation = 0.5f;      // s, a longer look is judged in fixations of this length
 
 struct CacheEntry {
   std::weak_ptr<const PreparedCompetence> ptr;
@@ -100,9 +106,12 @@ CompetenceAgent::CompetenceAgent(Actor& actor, World& world, EventLog& log, cons
       status_(actor.bundle().child("competence").addContinuous<CompetenceStatus>("status", CompetenceStatus{}, {"what the running competence is doing"})),
       keepHeadStill_(actor.attention().get<bool>("keep_head_still")) {
   const double fps = world.timeline().fps();
+  // Errors name the invocation by its JSON path in the scene file.
+  size_t actorIndex = 0;
+  while (actorIndex < scene.actors.size() && &scene.actors[actorIndex] != &desc && scene.actors[actorIndex].id != desc.id) ++actorIndex;
   for (size_t i = 0; i < desc.competences.size(); ++i) {
     const CompetenceInvocationDesc& d = desc.competences[i];
-    const std::string where = "actor '" + actor.id() + "': competences[" + std::to_string(i) + "]";
+    const std::string where = "actors[" + std::to_string(actorIndex) + "].competences[" + std::to_string(i) + "]";
     Invocation inv;
     try {
       inv.prep = loadPreparedCompetence(resolveAssetPath(scene, d.file));
@@ -111,10 +120,11 @@ CompetenceAgent::CompetenceAgent(Actor& actor, World& world, EventLog& log, cons
     }
     inv.frame = secondsToFrame(d.time, fps);
     const Competence& c = inv.prep->competence;
+    inv.params = UserParams(c, d, where, d.file);
     inv.args.resize(c.contacts.size());
     for (const auto& [name, arg] : d.contacts) {
       const int k = c.contactIndex(name);
-      if (k < 0) throw Error(where + ".contacts." + name + ": the competence has no contact of that name");
+      if (k < 0) throw Error(where + ".contacts." + name + ": the competence " + d.file + " has no contact of that name");
       Arg& a = inv.args[static_cast<size_t>(k)];
       if (auto* id = std::get_if<std::string>(&arg)) {
         const PhysicalObject* o = world.find(*id);
@@ -158,6 +168,14 @@ glm::vec3 CompetenceAgent::contactWorld(size_t i) const {
   return c.world;
 }
 
+std::vector<glm::vec3> CompetenceAgent::contactPositions() const {
+  std::vector<glm::vec3> out;
+  if (st_.phase != CompetenceStatus::Running && st_.phase != CompetenceStatus::Walking) return out;
+  for (size_t i = 0; i < st_.contacts.size(); ++i)
+    if (st_.contacts[i].resolved) out.push_back(contactWorld(i));
+  return out;
+}
+
 void CompetenceAgent::setHeadStill(bool still, int frame) {
   if (!still && !st_.headHeld) return;
   keepHeadStill_.hold(index());
@@ -192,6 +210,8 @@ void CompetenceAgent::advanceFrame(const FrameContext& ctx) {
       st_.phase = CompetenceStatus::Waiting;
       st_.contacts.assign(inv.prep->competence.contacts.size(), ContactState{});
       st_.searchSent = st_.walkSent = 0;
+      st_.fix = Fixation{};
+      st_.course = st_.watched = -1;
     }
     if (st_.phase != CompetenceStatus::Running) {
       if (!resolve(ctx)) break;
@@ -241,17 +261,30 @@ bool CompetenceAgent::resolve(const FrameContext& ctx) {
       case Arg::Search: {
         st_.phase = CompetenceStatus::Searching;
         const std::string& feature = c.contacts[i].name;
-        // Already aware of a suitable object: use it (the first in the aware list).
-        if (const auto* aware = findComm<std::vector<int32_t>>(gaze_, "aware"); aware && aware->hasValue())
-          for (int32_t o : *aware->ptr()) {
-            if (o < 0 || static_cast<size_t>(o) >= world_.size() || o == static_cast<int32_t>(actor_.body().index())) continue;
-            const auto v = actor_.seenFeature(world_.object(static_cast<uint32_t>(o)), feature);
-            if (v && *v >= 1.0) {
-              cs.object = o;
-              cs.resolved = 1;
-              break;
-            }
-          }
+        auto suitable = [&](int32_t o) {
+          if (o < 0 || static_cast<size_t>(o) >= world_.size() || o == static_cast<int32_t>(actor_.body().index())) return false;
+          const auto v = actor_.seenFeature(world_.object(static_cast<uint32_t>(o)), feature);
+          return v && *v >= 1.0;
+        };
+        // The attention search found one: it is looking at it for the search.
+        const Comm<int>* kind = findComm<int>(gaze_, "focus_kind");
+        const Comm<int>* focus = findComm<int>(gaze_, "focus_object");
+        const Comm<int>* source = findComm<int>(gaze_, "look_source");
+        if (st_.searchSent && kind && focus && source && kind->hasValue() && *kind->ptr() == 1 &&
+            *source->ptr() == static_cast<int>(LookSource::Search) && suitable(*focus->ptr())) {
+          cs.object = *focus->ptr();
+          cs.resolved = 1;
+        }
+        // Already aware of a suitable object it can see (the aware list also holds objects in the
+        // periphery behind occluders): use it, the first in the aware list.
+        if (!cs.resolved)
+          if (const auto* aware = findComm<std::vector<int32_t>>(gaze_, "aware"); aware && aware->hasValue())
+            for (int32_t o : *aware->ptr())
+              if (suitable(o) && !occluded(o)) {
+                cs.object = o;
+                cs.resolved = 1;
+                break;
+              }
         if (cs.resolved) {
           if (st_.searchSent) {
             AttentionRequest r;
@@ -295,10 +328,16 @@ bool CompetenceAgent::resolve(const FrameContext& ctx) {
       const glm::vec2 off(now.x - wanted.x, now.z - wanted.z);
       if (glm::length(off) <= kReach) continue;
       if (!request || request->type() != typeid(WalkRequest)) break;  // no navigation agent: start in place
+      // Facing the contact as in the motion: the heading is the direction from where the actor is
+      // now to the contact (so it walks up to it rather than past it), the stand point where the
+      // contact is at its original place relative to that heading.
+      const glm::vec2 toward(now.x - pos.x, now.z - pos.z);
+      const float yaw = glm::length(toward) > 1e-3f ? std::atan2(toward.x, toward.y) : glm::radians(yawOf(rot));
+      const glm::quat face = glm::angleAxis(yaw, glm::vec3(0, 1, 0));
       WalkRequest w;
-      const glm::vec3 stand = now - rot * glm::vec3(c.contacts[i].position.x, 0, c.contacts[i].position.z);
+      const glm::vec3 stand = now - face * glm::vec3(c.contacts[i].position.x, 0, c.contacts[i].position.z);
       w.position = glm::vec3(stand.x, 0, stand.z);
-      w.yawDeg = yawOf(rot);
+      w.yawDeg = glm::degrees(yaw);
       w.faceAtEnd = 1;
       w.requester = static_cast<int32_t>(st_.current);
       static_cast<Comm<WalkRequest>*>(request)->set(w);
@@ -316,53 +355,138 @@ bool CompetenceAgent::resolve(const FrameContext& ctx) {
   return true;
 }
 
+bool CompetenceAgent::occluded(int32_t object) const {
+  // The occlusion test of 3.4.4 from the eyes, against the occluders near the line of sight.
+  const PhysicalObject& t = world_.object(static_cast<uint32_t>(object));
+  const glm::vec3 eye = eyePosition(actor_);
+  auto box = [](const PhysicalObject& o) {
+    return vision::OrientedBox{*o.position.ptr(), glm::normalize(*o.orientation.ptr()), glm::max(o.halfExtents(), glm::vec3(1e-3f))};
+  };
+  const glm::vec3 c = t.centre();
+  const float reach = 0.5f * glm::length(glm::vec2(c.x - eye.x, c.z - eye.z)) + t.footprintRadius();
+  std::vector<vision::OrientedBox> occ;
+  world_.within(0.5f * (eye + c), reach, [&](const PhysicalObject& o) {
+    if (&o != &t && &o != &actor_.body() && *o.occluding.ptr()) occ.push_back(box(o));
+  });
+  if (occ.empty()) return false;
+  try {
+    return vision::testOcclusion(eye, vision::occlusionTargetFromBox(box(t), eye), occ).occluded;
+  } catch (const Error&) {
+    return false;  // the eye inside the target's footprint: nothing can be between
+  }
+}
+
 bool CompetenceAgent::resolveReact(size_t i, const FrameContext& ctx) {
-  (void)ctx;
   const Invocation& inv = invocations_[static_cast<size_t>(st_.current)];
   const Competence& c = inv.prep->competence;
   const ContactArg& arg = c.contacts[i];
   const auto* aware = findComm<std::vector<int32_t>>(gaze_, "aware");
   if (!aware || !aware->hasValue()) return false;
+  // The collision detector of 3.5.1 as the navigation agent runs it, led by attention: the object
+  // the actor fixates has its bearing taken at the fixation's start and now; a constant bearing
+  // (vision::judgeCollision), confirmed by the straight-line closest approach passing within
+  // kCollisionCourse, puts it on a collision course. A long look is judged in fixations of
+  // kMaxFixation.
+  const float now = static_cast<float>(ctx.time);
+  const glm::vec3 eye = eyePosition(actor_);
+  const float heading = static_cast<float>(actor_.yawDeg());
+  const glm::vec3 me = *actor_.body().position.ptr();
+  const glm::vec3 myVel = *actor_.body().velocity.ptr();
+  const Comm<int>* kind = findComm<int>(gaze_, "focus_kind");
+  const Comm<int>* focusObj = findComm<int>(gaze_, "focus_object");
+  const int32_t focus = kind && focusObj && kind->hasValue() && focusObj->hasValue() && *kind->ptr() == 1 ? *focusObj->ptr() : -1;
+  auto fixate = [&](int32_t o) {
+    Fixation& f = st_.fix;
+    f.object = o;
+    f.start = now;
+    f.eye = eye;
+    f.heading = heading;
+    f.velocity = myVel;
+    if (o >= 0) {
+      const PhysicalObject& obj = world_.object(static_cast<uint32_t>(o));
+      f.objPosition = *obj.position.ptr();
+      f.objVelocity = *obj.velocity.ptr();
+    }
+  };
+  // Watching (5.6.2): the first object with the contact's feature the actor sees coming towards
+  // it is looked at (an immediate request), so that the collision detector can time a fixation on it.
+  if (st_.watched < 0)
+    for (int32_t o : *aware->ptr()) {
+      if (o < 0 || static_cast<size_t>(o) >= world_.size() || o == static_cast<int32_t>(actor_.body().index())) continue;
+      const PhysicalObject& obj = world_.object(static_cast<uint32_t>(o));
+      const auto v = actor_.seenFeature(obj, arg.name);
+      const glm::vec3 rel = *obj.position.ptr() - me, relVel = *obj.velocity.ptr() - myVel;
+      if (!v || *v < 1.0 || glm::length(glm::vec2(relVel.x, relVel.z)) < 0.1f || glm::dot(glm::vec2(rel.x, rel.z), glm::vec2(relVel.x, relVel.z)) >= 0) continue;
+      AttentionRequest r;
+      r.kind = AttentionRequest::Immediate;
+      r.target = AttentionRequest::Object;
+      r.object = o;
+      r.requester = key();
+      r.id = static_cast<uint32_t>((st_.current << 16) | 62);
+      r.moveEyes = 1;
+      channel_.in.set(r);
+      st_.watched = o;
+      break;
+    }
+  if (focus < 0 || static_cast<size_t>(focus) >= world_.size() || focus == static_cast<int32_t>(actor_.body().index())) {
+    st_.fix.object = -1;
+  } else if (st_.fix.object != focus) {
+    fixate(focus);
+  } else if (st_.course != focus && now - st_.fix.start >= kMinFixation) {
+    const PhysicalObject& obj = world_.object(static_cast<uint32_t>(focus));
+    const auto v = actor_.seenFeature(obj, arg.name);
+    if (v && *v >= 1.0) {
+      const vision::CollisionJudgement j = vision::judgeCollision(
+          vision::ViewerState{st_.fix.eye, st_.fix.heading, st_.fix.velocity}, vision::ViewerState{eye, heading, myVel},
+          vision::PointState{st_.fix.objPosition, st_.fix.objVelocity}, vision::PointState{*obj.position.ptr(), *obj.velocity.ptr()});
+      const glm::vec3 rel = *obj.position.ptr() - me, relVel = *obj.velocity.ptr() - myVel;
+      const float ttc = j.ttc.seconds.value_or(-1.0f);
+      if (j.collision() && (ttc > 0 || j.verdict == vision::CollisionVerdict::InContact) &&
+          closestApproach(glm::vec2(rel.x, rel.z), glm::vec2(relVel.x, relVel.z)).distance <= kCollisionCourse)
+        st_.course = focus;
+    }
+    if (now - st_.fix.start >= kMaxFixation) fixate(focus);
+  }
+  if (st_.course < 0) return false;
+  // The object on a collision course, while the actor is aware of it and it still approaches.
+  const int32_t o = st_.course;
+  if (std::find(aware->ptr()->begin(), aware->ptr()->end(), o) == aware->ptr()->end()) return false;
   // The motion's time from its start to the contact point, and the contact's distance from the
   // actor in the original motion (on the ground plane).
   const double tContact = arg.points.empty() ? 0.0 : arg.points.front().time;
   const float dOrig = glm::length(glm::vec2(arg.position.x, arg.position.z));
-  const glm::vec3 me = *actor_.body().position.ptr();
   const float dt = static_cast<float>(1.0 / world_.timeline().fps());
-  for (int32_t o : *aware->ptr()) {
-    if (o < 0 || static_cast<size_t>(o) >= world_.size() || o == static_cast<int32_t>(actor_.body().index())) continue;
-    const PhysicalObject& obj = world_.object(static_cast<uint32_t>(o));
-    const auto v = actor_.seenFeature(obj, arg.name);
-    if (!v || *v < 1.0) continue;
-    const glm::vec3 p = *obj.position.ptr();
-    const glm::vec3 vel = *obj.velocity.ptr();
-    const glm::vec2 rel(p.x - me.x, p.z - me.z), vh(vel.x, vel.z);
-    const float speed = glm::length(vh);
-    if (speed < 0.1f || glm::dot(rel, vh) >= 0) continue;  // not approaching
-    // Collision course: the closest approach of its ground track passes near the actor.
-    const glm::vec2 dir = vh / speed;
-    const float along = -glm::dot(rel, dir);
-    const float miss = glm::length(rel + dir * along);
-    if (miss > kCollisionCourse) continue;
-    // The interception point: in the direction of approach at the original contact's distance.
-    const float toIntercept = along - std::sqrt(std::max(0.0f, dOrig * dOrig - miss * miss));
-    const double ttc = toIntercept / speed;
-    if (ttc > tContact + 0.5 * dt) continue;  // not yet
-    // Where it will be when the hands get there (ballistic, drag neglected over this short time).
-    const float tau = static_cast<float>(std::max(0.0, tContact));
-    ContactState& cs = st_.contacts[i];
-    cs.object = o;
-    cs.world = p + vel * tau + glm::vec3(0, -0.5f * kFallAccel * tau * tau, 0);
-    if (cs.world.y < 0) cs.world.y = 0;
-    cs.fixedPoint = 1;
-    cs.resolved = 1;
-    // Turn to face the approach: the motion was made facing +z towards its contact.
-    const glm::vec2 toward = -dir;
-    st_.placeRot = glm::angleAxis(std::atan2(toward.x, toward.y), glm::vec3(0, 1, 0));
-    st_.faceForward = 1;  // marks that placeRot was chosen here (begin keeps it)
-    return true;
+  const PhysicalObject& obj = world_.object(static_cast<uint32_t>(o));
+  const glm::vec3 p = *obj.position.ptr();
+  const glm::vec3 vel = *obj.velocity.ptr();
+  const glm::vec2 rel(p.x - me.x, p.z - me.z), vh(vel.x, vel.z);
+  const float speed = glm::length(vh);
+  if (speed < 0.1f || glm::dot(rel, vh) >= 0) {  // no longer approaching
+    st_.course = -1;
+    return false;
   }
-  return false;
+  const glm::vec2 dir = vh / speed;
+  const float along = -glm::dot(rel, dir);
+  const float miss = glm::length(rel + dir * along);
+  // The interception point: in the direction of approach at the original contact's distance.
+  const float toIntercept = along - std::sqrt(std::max(0.0f, dOrig * dOrig - miss * miss));
+  const double ttc = toIntercept / speed;
+  if (ttc > tContact + 0.5 * dt) return false;  // not yet
+  // Where it will be when the hands get there (ballistic, drag neglected over this short time).
+  const float tau = static_cast<float>(std::max(0.0, tContact));
+  ContactState& cs = st_.contacts[i];
+  cs.object = o;
+  cs.world = p + vel * tau + glm::vec3(0, -0.5f * kFallAccel * tau * tau, 0);
+  if (cs.world.y < 0) cs.world.y = 0;
+  cs.fixedPoint = 1;
+  cs.resolved = 1;
+  st_.course = -1;
+  st_.fix.object = -1;
+  // Turn to face the approach: the motion was made facing +z towards its contact.
+  const glm::vec2 toward = -dir;
+  st_.placeRot = glm::angleAxis(std::atan2(toward.x, toward.y), glm::vec3(0, 1, 0));
+  st_.faceForward = 1;  // marks that placeRot was chosen here (begin keeps it)
+  return true;
 }
 
 void CompetenceAgent::begin(const FrameContext& ctx) {
@@ -399,15 +523,15 @@ void CompetenceAgent::periodStart(int k, const FrameContext& ctx) {
       r.point = contactWorld(i);
     }
     const std::string& n = c.contacts[i].name;
-    r.glance = static_cast<int8_t>(c.value(k, "glance", n));
-    r.moveEyes = static_cast<int8_t>(c.value(k, "move_eyes", n));
+    r.glance = static_cast<int8_t>(inv.params.value(k, "glance", n));
+    r.moveEyes = static_cast<int8_t>(inv.params.value(k, "move_eyes", n));
     r.hasMinDistance = true;
-    r.minDistance = c.value(k, "min_distance", n);
-    r.interval = c.value(k, "monitor_interval", n);
+    r.minDistance = inv.params.value(k, "min_distance", n);
+    r.interval = inv.params.value(k, "monitor_interval", n);
     return r;
   };
   for (size_t i = 0; i < c.contacts.size(); ++i)
-    if (rng_.chance(c.value(k, "look", c.contacts[i].name))) {
+    if (rng_.chance(inv.params.value(k, "look", c.contacts[i].name))) {
       channel_.in.set(request(AttentionRequest::Immediate, i));
       break;
     }
@@ -415,17 +539,17 @@ void CompetenceAgent::periodStart(int k, const FrameContext& ctx) {
     ContactState& cs = st_.contacts[i];
     const std::string& n = c.contacts[i].name;
     if (!cs.monitoring) {
-      if (rng_.chance(c.value(k, "monitor_start", n))) {
+      if (rng_.chance(inv.params.value(k, "monitor_start", n))) {
         channel_.in.set(request(AttentionRequest::Monitor, i));
         cs.monitoring = 1;
       }
-    } else if (rng_.chance(c.value(k, "monitor_stop", n))) {
+    } else if (rng_.chance(inv.params.value(k, "monitor_stop", n))) {
       channel_.in.set(request(AttentionRequest::Purge, i));
       cs.monitoring = 0;
     }
   }
-  st_.headStill = c.value(k, "head_still") >= 0.5 ? 1 : 0;
-  st_.faceForward = c.value(k, "face_forward") >= 0.5 ? 1 : 0;
+  st_.headStill = inv.params.value(k, "head_still") >= 0.5 ? 1 : 0;
+  st_.faceForward = inv.params.value(k, "face_forward") >= 0.5 ? 1 : 0;
   if (st_.faceForward) {
     AttentionRequest r;
     r.kind = AttentionRequest::Immediate;
@@ -440,7 +564,7 @@ void CompetenceAgent::periodStart(int k, const FrameContext& ctx) {
   // it was taken from, so the hand carrying it does not chase it.
   for (size_t i = 0; i < c.contacts.size(); ++i) {
     ContactState& cs = st_.contacts[i];
-    const bool hold = cs.object >= 0 && c.value(k, "hold", c.contacts[i].name) >= 0.5;
+    const bool hold = cs.object >= 0 && inv.params.value(k, "hold", c.contacts[i].name) >= 0.5;
     if (hold && !cs.holding) cs.frozen = toMotion(contactWorld(i));
     cs.holding = hold ? 1 : 0;
   }
@@ -530,6 +654,9 @@ void CompetenceAgent::saveState(StateWriter& w) const {
   w.pod(st_.stateHeld);
   w.pod(st_.placePos);
   w.pod(st_.placeRot);
+  w.pod(st_.fix);
+  w.pod(st_.course);
+  w.pod(st_.watched);
   w.pod(static_cast<uint32_t>(st_.contacts.size()));
   for (const ContactState& c : st_.contacts) {
     w.pod(c.object);
@@ -555,6 +682,9 @@ void CompetenceAgent::loadState(StateReader& r) {
   r.pod(st_.stateHeld);
   r.pod(st_.placePos);
   r.pod(st_.placeRot);
+  r.pod(st_.fix);
+  r.pod(st_.course);
+  r.pod(st_.watched);
   st_.contacts.resize(r.pod<uint32_t>());
   for (ContactState& c : st_.contacts) {
     r.pod(c.object);

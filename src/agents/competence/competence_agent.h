@@ -36,6 +36,7 @@
 #include "agents/body/pose_layer.h"
 #include "agents/competence/competence.h"
 #include "agents/competence/motion_adaptation.h"
+#include "agents/competence/user_params.h"
 #include "agents/scene/actor.h"
 #include "world/event.h"
 #include "world/scene_file.h"
@@ -91,6 +92,9 @@ class CompetenceAgent final : public Agent {
   Comm<CompetenceStatus>& status() const { return status_; }
   const PreparedCompetence& prepared(size_t invocation) const { return *invocations_[invocation].prep; }
   size_t invocationCount() const { return invocations_.size(); }
+  // Where each resolved contact argument of the competence being walked to or run is now (world),
+  // for the viewer's contact overlay; empty otherwise.
+  std::vector<glm::vec3> contactPositions() const;
 
  private:
   struct Arg {
@@ -102,6 +106,7 @@ class CompetenceAgent final : public Agent {
     std::shared_ptr<const PreparedCompetence> prep;
     int frame = 0;
     std::vector<Arg> args;  // per contact of the competence
+    UserParams params;      // the values its secondary actions use (the user's, clamped; 5.7)
   };
   // Per contact, per frame (snapshot).
   struct ContactState {
@@ -110,6 +115,14 @@ class CompetenceAgent final : public Agent {
     glm::vec3 frozen{0.0f};     // motion frame: where a held object was taken from
     uint8_t resolved = 0, monitoring = 0, holding = 0, fixedPoint = 0;
   };
+  // The fixation the collision detector is timing (react).
+  struct Fixation {
+    int32_t object = -1;
+    float start = 0;            // s, scene time
+    float heading = 0;          // deg
+    glm::vec3 eye{0.0f}, velocity{0.0f}, objPosition{0.0f}, objVelocity{0.0f};
+  };
+  static_assert(sizeof(Fixation) == 60, "no implicit padding");
   struct State {
     int32_t current = 0;        // the invocation being handled (== count: all done)
     int32_t phase = CompetenceStatus::Idle;
@@ -118,12 +131,16 @@ class CompetenceAgent final : public Agent {
     int32_t searchSent = 0, walkSent = 0, headStill = 0, faceForward = 0, headHeld = 0, stateHeld = 0;
     glm::vec3 placePos{0.0f};   // the actor's floor point at the start (world)
     glm::quat placeRot{1, 0, 0, 0};
+    Fixation fix;
+    int32_t course = -1;        // the object the collision detector put on a collision course, or -1
+    int32_t watched = -1;       // the approaching object the actor was asked to look at, or -1
     std::vector<ContactState> contacts;
   };
 
   void begin(const FrameContext& ctx);
   bool resolve(const FrameContext& ctx);    // true when every argument is known
   bool resolveReact(size_t i, const FrameContext& ctx);
+  bool occluded(int32_t object) const;  // hidden from the actor's eyes by occluding objects (3.4.4)
   void run(const FrameContext& ctx);
   void finish(const FrameContext& ctx);
   void periodStart(int period, const FrameContext& ctx);
