@@ -72,24 +72,53 @@ glm::vec3 bodyForward(const Actor& a) {
   return glm::vec3(static_cast<float>(std::sin(y)), 0.0f, static_cast<float>(std::cos(y)));
 }
 
+namespace {
+template <class T>
+const Comm<T>* commIn(const CommBundle* b, const char* name) {
+  if (!b) return nullptr;
+  const CommBase* c = b->find(name);
+  return c && c->type() == typeid(T) ? static_cast<const Comm<T>*>(c) : nullptr;
+}
+}  // namespace
+
+GazeSource::GazeSource(const Actor& a)
+    : actor_(&a),
+      eyes_(commIn<glm::vec3>(a.bundle().findChild("body"), "eyes")),
+      gazeDir_(commIn<glm::vec3>(a.bundle().findChild("body"), "gaze_dir")),
+      fixation_(commIn<glm::vec3>(a.bundle().findChild("gaze"), "fixation")) {}
+
+glm::vec3 GazeSource::eye() const {
+  if (eyes_ && eyes_->hasValue()) return *eyes_->ptr();
+  return *actor_->body().position.ptr() + glm::vec3(0.0f, kEyeHeight, 0.0f);
+}
+
+glm::vec3 GazeSource::gazeDir() const {
+  if (gazeDir_ && gazeDir_->hasValue()) {
+    const glm::vec3 d = *gazeDir_->ptr();
+    if (glm::length(d) > 1e-6f) return glm::normalize(d);
+  }
+  if (fixation_ && fixation_->hasValue()) {
+    const glm::vec3 d = *fixation_->ptr() - eye();
+    if (glm::length(d) > 1e-6f) return glm::normalize(d);
+  }
+  return bodyForward(*actor_);
+}
+
 glm::vec3 eyePosition(const Actor& a) {
   if (const CommBundle* body = a.bundle().findChild("body"))
-    if (const CommBase* c = body->find("eyes"); c && c->hasValue() && c->type() == typeid(glm::vec3))
-      return *static_cast<const Comm<glm::vec3>*>(c)->ptr();
+    if (const Comm<glm::vec3>* c = commIn<glm::vec3>(body, "eyes"); c && c->hasValue()) return *c->ptr();
   return *a.body().position.ptr() + glm::vec3(0.0f, kEyeHeight, 0.0f);
 }
 
 glm::vec3 gazeDirection(const Actor& a) {
-  if (const CommBundle* body = a.bundle().findChild("body"))
-    if (const CommBase* c = body->find("gaze_dir"); c && c->hasValue() && c->type() == typeid(glm::vec3)) {
-      const glm::vec3 d = *static_cast<const Comm<glm::vec3>*>(c)->ptr();
-      if (glm::length(d) > 1e-6f) return glm::normalize(d);
-    }
-  if (const CommBundle* gaze = a.bundle().findChild("gaze"))
-    if (const CommBase* c = gaze->find("fixation"); c && c->hasValue() && c->type() == typeid(glm::vec3)) {
-      const glm::vec3 d = *static_cast<const Comm<glm::vec3>*>(c)->ptr() - eyePosition(a);
-      if (glm::length(d) > 1e-6f) return glm::normalize(d);
-    }
+  if (const Comm<glm::vec3>* c = commIn<glm::vec3>(a.bundle().findChild("body"), "gaze_dir"); c && c->hasValue()) {
+    const glm::vec3 d = *c->ptr();
+    if (glm::length(d) > 1e-6f) return glm::normalize(d);
+  }
+  if (const Comm<glm::vec3>* c = commIn<glm::vec3>(a.bundle().findChild("gaze"), "fixation"); c && c->hasValue()) {
+    const glm::vec3 d = *c->ptr() - eyePosition(a);
+    if (glm::length(d) > 1e-6f) return glm::normalize(d);
+  }
   return bodyForward(a);
 }
 
@@ -114,6 +143,7 @@ GazeComms GazeComms::of(CommBundle& g, glm::vec3 fix) {
 AttentionManager::AttentionManager(Actor& actor, World& world, EventLog& log)
     : Agent("attention." + actor.id()),
       actor_(actor),
+      gazeSrc_(actor),
       world_(world),
       log_(log),
       channel_(RequestChannel::of(actor.bundle().child("requests"))),
@@ -127,6 +157,7 @@ AttentionManager::AttentionManager(Actor& actor, World& world, EventLog& log)
 }
 
 void AttentionManager::reset() {
+  gazeSrc_ = GazeSource(actor_);  // every agent's comms exist by now
   pending_.clear();
   monitors_.clear();
   look_ = Look{};
@@ -225,7 +256,7 @@ void AttentionManager::event(EventType t, EventReason why, int32_t object, doubl
 
 double AttentionManager::forwardDistance(glm::vec3 p) const {
   const glm::vec3 d = p - *actor_.body().position.ptr();
-  return static_cast<double>(glm::dot(glm::vec3(d.x, 0, d.z), bodyForward(actor_)));
+  return static_cast<double>(glm::dot(glm::vec3(d.x, 0, d.z), forward_));
 }
 
 void AttentionManager::addAware(int32_t object) {
@@ -254,7 +285,7 @@ bool AttentionManager::occluded(int32_t object, glm::vec3 eye) const {
 }
 
 glm::vec3 AttentionManager::targetPoint(const Look& l) const {
-  const glm::vec3 eye = eyePosition(actor_);
+  const glm::vec3 eye = gazeSrc_.eye();
   const double bodyYaw = actor_.yawDeg();
   if (l.scan) return eye + dirOf(bodyYaw + l.scanYaw, 0.0) * static_cast<float>(kLocalDistance);
   switch (l.target) {
@@ -272,7 +303,7 @@ glm::vec3 AttentionManager::targetPoint(const Look& l) const {
       if (l.keepAngle) p = l.fixY;  // fixY holds the kept pitch for local looks
       return eye + rotateYaw(dirOf(y, p), bodyYaw) * static_cast<float>(kLocalDistance);
     }
-    default: return eye + bodyForward(actor_) * static_cast<float>(kLocalDistance);
+    default: return eye + forward_ * static_cast<float>(kLocalDistance);
   }
 }
 
@@ -283,7 +314,7 @@ AttentionManager::Outcome AttentionManager::process(const AttentionRequest& r, L
     event(EventType::RequestRejected, why, r.target == AttentionRequest::Object ? r.object : -1);
     return Outcome::Rejected;
   };
-  const glm::vec3 eye = eyePosition(actor_);
+  const glm::vec3 eye = gazeSrc_.eye();
   Look l;
   l.active = 1;
   l.source = src;
@@ -363,8 +394,8 @@ bool AttentionManager::chooseMonitor(const Params& p, const FrameContext& ctx) {
 }
 
 bool AttentionManager::searchPeriphery(const Params& p, const FrameContext& ctx) {
-  const glm::vec3 eye = eyePosition(actor_);
-  const glm::vec3 dir = gazeDirection(actor_);
+  const glm::vec3 eye = gazeSrc_.eye();
+  const glm::vec3 dir = gazeSrc_.gazeDir();
   std::vector<uint32_t> cand;
   world_.inCone(eye, dir, vision::kPeripheryHalfAngleDeg, static_cast<float>(p.radius),
                 [&](const PhysicalObject& o) { cand.push_back(o.index()); });
@@ -411,7 +442,7 @@ bool AttentionManager::stepSearch(const Params& p, const FrameContext& ctx, bool
     l.scan = 1;
     l.moveEyes = 1;
     double yaw, pitch;
-    anglesOf(gazeDirection(actor_), yaw, pitch);
+    anglesOf(gazeSrc_.gazeDir(), yaw, pitch);
     l.scanYaw = std::clamp(wrap180(yaw - actor_.yawDeg()), -kMaxHeadYaw, kMaxHeadYaw);
     l.scanTargetYaw = search_.phase == 1 ? kMaxHeadYaw : -kMaxHeadYaw;
     l.point = dirOf(l.scanTargetYaw, 0);
@@ -465,7 +496,7 @@ void AttentionManager::undirected(const Params& p, const FrameContext& ctx) {
   const double pitch = rng_.chance(p.maintainAngle) ? p.preferredAngle : rng_.uniform(-45.0, 30.0);
   AttentionRequest r;
   r.target = AttentionRequest::Location;
-  r.point = eyePosition(actor_) + rotateYaw(dirOf(yaw, pitch), actor_.yawDeg()) * static_cast<float>(kRandomLocationDistance);
+  r.point = gazeSrc_.eye() + rotateYaw(dirOf(yaw, pitch), actor_.yawDeg()) * static_cast<float>(kRandomLocationDistance);
   if (process(r, LookSource::UndirectedRandom, p, ctx, false) == Outcome::Accepted) return;
   // Only a head that must stay still can refuse all of these: look where the head points.
   AttentionRequest h;
@@ -496,7 +527,7 @@ void AttentionManager::track(const Params& p, const FrameContext& ctx) {
   const bool sharp = glm::length(vel - l.lastVelocity) > p.sharp;
   if (ctx.time >= l.nextTest - 1e-9 || sharp) {
     l.nextTest = ctx.time + p.retest;
-    if (occluded(l.object, eyePosition(actor_))) {
+    if (occluded(l.object, gazeSrc_.eye())) {
       ++l.failedTests;
       if (sharp && !l.falseObject) {
         // Changed course while hidden: follow a false object that keeps the old velocity.
@@ -518,7 +549,7 @@ void AttentionManager::track(const Params& p, const FrameContext& ctx) {
 }
 
 void AttentionManager::publish(const Params& p, const FrameContext& ctx) {
-  const glm::vec3 eye = eyePosition(actor_);
+  const glm::vec3 eye = gazeSrc_.eye();
   glm::vec3 fix = *gaze_.fixation.ptr();
   if (look_.active && look_.moveEyes) fix = targetPoint(look_);
   double yaw, pitch;
@@ -575,6 +606,7 @@ void AttentionManager::take(const AttentionRequest& r, double now) {
 void AttentionManager::advanceFrame(const FrameContext& ctx) {
   rng_ = random("attention");
   notices_.clear();
+  forward_ = bodyForward(actor_);
   const Params p = params();
   const double now = ctx.time;
   // Objects that passed behind the actor leave the aware list; monitor requests whose target is

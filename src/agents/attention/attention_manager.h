@@ -36,6 +36,22 @@ glm::vec3 eyePosition(const Actor& a);
 glm::vec3 gazeDirection(const Actor& a);
 glm::vec3 bodyForward(const Actor& a);
 
+// The same two answers from comms found once (an agent's reset) rather than by name at every call
+// (two map lookups by string each): agents that ask every frame keep one of these.
+class GazeSource {
+ public:
+  GazeSource() = default;
+  explicit GazeSource(const Actor& a);
+  glm::vec3 eye() const;      // = eyePosition(actor)
+  glm::vec3 gazeDir() const;  // = gazeDirection(actor)
+
+ private:
+  const Actor* actor_ = nullptr;
+  const Comm<glm::vec3>* eyes_ = nullptr;     // actors.<id>.body.eyes, if it exists
+  const Comm<glm::vec3>* gazeDir_ = nullptr;  // actors.<id>.body.gaze_dir
+  const Comm<glm::vec3>* fixation_ = nullptr; // actors.<id>.gaze.fixation
+};
+
 // The comms the attention manager publishes (bundle actors.<id>.gaze).
 struct GazeComms {
   Comm<double>& headYaw;
@@ -128,6 +144,8 @@ class AttentionManager final : public Agent {
   void publish(const Params& p, const FrameContext& ctx);
 
   Actor& actor_;
+  GazeSource gazeSrc_;
+  glm::vec3 forward_{0.0f, 0.0f, 1.0f};  // bodyForward(actor_) this frame (the body does not turn while attention runs)
   World& world_;
   EventLog& log_;
   RequestChannel channel_;

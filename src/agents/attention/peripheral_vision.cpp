@@ -11,6 +11,7 @@ namespace gp {
 PeripheralVision::PeripheralVision(Actor& actor, World& world, Config cfg)
     : Agent(cfg.name + "." + actor.id()),
       actor_(actor),
+      gazeSrc_(actor),
       world_(world),
       cfg_(std::move(cfg)),
       channel_(RequestChannel::of(actor.bundle().child("requests"))),
@@ -34,8 +35,8 @@ bool PeripheralVision::relevant(const PhysicalObject& o) const {
 
 void PeripheralVision::advanceFrame(const FrameContext&) {
   RandomStream rng = random("capture");
-  const glm::vec3 eye = eyePosition(actor_);
-  const glm::vec3 dir = gazeDirection(actor_);
+  const glm::vec3 eye = gazeSrc_.eye();
+  const glm::vec3 dir = gazeSrc_.gazeDir();
   const uint32_t self = actor_.body().index();
   scratch_.clear();
   world_.inCone(eye, dir, vision::kPeripheryHalfAngleDeg, static_cast<float>(*radius_.ptr()), [&](const PhysicalObject& o) {

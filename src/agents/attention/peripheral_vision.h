@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "agents/agent.h"
+#include "agents/attention/attention_manager.h"
 #include "agents/attention/attention_request.h"
 #include "agents/scene/actor.h"
 #include "world/world.h"
@@ -31,7 +32,10 @@ class PeripheralVision final : public Agent {
   };
   PeripheralVision(Actor& actor, World& world, Config cfg);
   Phase phase() const override { return Phase::Perception; }
-  void reset() override { inView_.clear(); }
+  void reset() override {
+    inView_.clear();
+    gazeSrc_ = GazeSource(actor_);  // every agent's comms exist by now
+  }
   void advanceFrame(const FrameContext& ctx) override;
   void saveState(StateWriter& w) const override { saveValue(w, inView_); }
   void loadState(StateReader& r) override { loadValue(r, inView_); }
@@ -42,6 +46,7 @@ class PeripheralVision final : public Agent {
   bool relevant(const PhysicalObject& o) const;
 
   Actor& actor_;
+  GazeSource gazeSrc_;
   World& world_;
   Config cfg_;
   RequestChannel channel_;
