@@ -31,6 +31,7 @@ void KochanekBartelsSpline::setPoints(std::vector<glm::vec2> points) {
 }
 
 void KochanekBartelsSpline::tangents() {
+  nearest_.valid = false;
   const size_t n = pts_.size();
   out_.assign(n, glm::vec2(0.0f));
   in_.assign(n, glm::vec2(0.0f));
@@ -97,6 +98,13 @@ float KochanekBartelsSpline::arcLength(float t0, float t1) const {
 }
 
 float KochanekBartelsSpline::nearestParameter(glm::vec2 p, float t0, float t1) const {
+  if (nearest_.valid && nearest_.p == p && nearest_.t0 == t0 && nearest_.t1 == t1) return nearest_.t;
+  const float t = nearestSearch(p, t0, t1);
+  nearest_ = Nearest{true, p, t0, t1, t};
+  return t;
+}
+
+float KochanekBartelsSpline::nearestSearch(glm::vec2 p, float t0, float t1) const {
   const float m = maxParameter();
   t0 = std::clamp(std::isfinite(t0) ? t0 : 0.0f, 0.0f, m);
   t1 = std::clamp(std::isfinite(t1) ? t1 : m, 0.0f, m);

@@ -39,8 +39,17 @@ class KochanekBartelsSpline {
 
  private:
   void tangents();
+  float nearestSearch(glm::vec2 p, float t0, float t1) const;
   std::vector<glm::vec2> pts_, out_, in_;  // per point: outgoing and incoming tangents
   KochanekBartelsParams params_;
+  // The last nearestParameter query and its answer: the walking agents ask for the same point
+  // several times a frame. Cleared whenever the curve changes (tangents()).
+  struct Nearest {
+    bool valid = false;
+    glm::vec2 p{0.0f};
+    float t0 = 0, t1 = 0, t = 0;
+  };
+  mutable Nearest nearest_;
 };
 
 }  // namespace gp
