@@ -160,6 +160,7 @@ TEST(Fielder, SceneTheGazeTracksTheBallToTheCatch) {
     EXPECT_GE(onBall * 100, frames * 95) << "launch " << i << ": the focus left the ball";
     EXPECT_GE(aimed * 100, far * 95) << "launch " << i << ": the gaze ray strayed from the ball";
     EXPECT_LT(worst, 15.0f) << "launch " << i;
+    for (const std::string& v : navtest::attentionFirstViolations(recs)) ADD_FAILURE() << "launch " << i << ": " << v;
     // Standing still after the catch.
     EXPECT_LT(recs.back()["actors"]["fred"]["speed"].get<double>(), 0.05) << "launch " << i;
   }
