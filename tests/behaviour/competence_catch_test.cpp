@@ -90,11 +90,11 @@ TEST(CompetenceShelf, LooksAtTheBallPickingItUpAndAtTheShelfPuttingItDown) {
   // Picked up at the ball (1.4 s) and put on the moved shelf (3.2 s): the two contacts each move
   // the same hand, and the ball goes with it.
   const int grasp = start + 42, release = start + 96;
-  // The ball is taken where it lay: at the grasp the palm is at it. (Within 7 cm: the attention
-  // manager's torso twist towards the ball leaves this full-reach hand short; see docs/competences.md.)
+  // The ball is taken where it lay: at the grasp the palm is at it (the competence keeps the
+  // attention manager's torso twist from carrying the full-reach hand off it).
   const json& g = d[static_cast<size_t>(grasp)];
   const glm::vec3 ball0 = v3(d[0]["objects"]["red_ball"]["position"]) + glm::vec3(0, 0.05f, 0);
-  EXPECT_LT(glm::length(v3(g["actors"]["lee"]["effectors"]["right_hand"]) - ball0), 0.07f);
+  EXPECT_LT(glm::length(v3(g["actors"]["lee"]["effectors"]["right_hand"]) - ball0), 0.02f);
   // The hand reaches the moved shelf (15 cm further forward than in the original motion) at 3.2 s.
   const json& rel = d[static_cast<size_t>(release)];
   const glm::vec3 hand = v3(rel["actors"]["lee"]["effectors"]["right_hand"]);

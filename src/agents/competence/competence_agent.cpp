@@ -104,7 +104,8 @@ CompetenceAgent::CompetenceAgent(Actor& actor, World& world, EventLog& log, cons
       channel_(RequestChannel::of(actor.bundle().child("requests"))),
       layer_(actor.bundle().child("motion").addContinuous<PoseLayer>("action", PoseLayer{}, {"the competence's adapted motion (pose_layer.h)"})),
       status_(actor.bundle().child("competence").addContinuous<CompetenceStatus>("status", CompetenceStatus{}, {"what the running competence is doing"})),
-      keepHeadStill_(actor.attention().get<bool>("keep_head_still")) {
+      keepHeadStill_(actor.attention().get<bool>("keep_head_still")),
+      keepShouldersStill_(actor.attention().get<bool>("keep_shoulders_still")) {
   const double fps = world.timeline().fps();
   // Errors name the invocation by its JSON path in the scene file.
   size_t actorIndex = 0;
@@ -600,6 +601,11 @@ void CompetenceAgent::run(const FrameContext& ctx) {
     still = forward;
   }
   setHeadStill(still, ctx.frame);
+  // The motion owns the torso: the attention manager's torso twist, applied after the action
+  // layer, would carry a hand at full reach off its contact. The shoulders stay as they were.
+  keepShouldersStill_.hold(index());
+  keepShouldersStill_.set(true);
+  st_.shouldersHeld = 1;
   // The adapted motion.
   newPositions_.resize(c.contacts.size());
   for (size_t i = 0; i < c.contacts.size(); ++i)
@@ -629,6 +635,12 @@ void CompetenceAgent::finish(const FrameContext& ctx) {
     keepHeadStill_.release();
     st_.headHeld = 0;
   }
+  if (st_.shouldersHeld) {
+    keepShouldersStill_.hold(index());
+    keepShouldersStill_.set(keepShouldersStill_.keyedAt(ctx.frame).value_or(false));
+    keepShouldersStill_.release();
+    st_.shouldersHeld = 0;
+  }
   if (st_.stateHeld && actor_.state.heldBy(index())) {
     actor_.state.set(actor_.state.keyedAt(ctx.frame).value_or("standing"));
     actor_.state.release();
@@ -652,6 +664,7 @@ void CompetenceAgent::saveState(StateWriter& w) const {
   w.pod(st_.faceForward);
   w.pod(st_.headHeld);
   w.pod(st_.stateHeld);
+  w.pod(st_.shouldersHeld);
   w.pod(st_.placePos);
   w.pod(st_.placeRot);
   w.pod(st_.fix);
@@ -680,6 +693,7 @@ void CompetenceAgent::loadState(StateReader& r) {
   r.pod(st_.faceForward);
   r.pod(st_.headHeld);
   r.pod(st_.stateHeld);
+  r.pod(st_.shouldersHeld);
   r.pod(st_.placePos);
   r.pod(st_.placeRot);
   r.pod(st_.fix);

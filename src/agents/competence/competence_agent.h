@@ -128,7 +128,7 @@ class CompetenceAgent final : public Agent {
     int32_t phase = CompetenceStatus::Idle;
     int32_t startFrame = -1;
     int32_t period = -1;
-    int32_t searchSent = 0, walkSent = 0, headStill = 0, faceForward = 0, headHeld = 0, stateHeld = 0;
+    int32_t searchSent = 0, walkSent = 0, headStill = 0, faceForward = 0, headHeld = 0, stateHeld = 0, shouldersHeld = 0;
     glm::vec3 placePos{0.0f};   // the actor's floor point at the start (world)
     glm::quat placeRot{1, 0, 0, 0};
     Fixation fix;
@@ -158,6 +158,7 @@ class CompetenceAgent final : public Agent {
   Comm<PoseLayer>& layer_;
   Comm<CompetenceStatus>& status_;
   Comm<bool>& keepHeadStill_;
+  Comm<bool>& keepShouldersStill_;
   const CommBundle* gaze_ = nullptr;
   std::vector<Invocation> invocations_;
   RandomStream rng_;
