@@ -3,12 +3,14 @@
 // same density (one object per 9 m^2; the world grows), four actors walking through the middle.
 // Only the time between the end of Phase::World and the start of Phase::Behaviour is counted (two
 // probe agents), so the world's own agents and the frame snapshot are left out.
-// Counter: us_per_actor_frame.
+// Counters: us_per_actor_frame (wall time), us_per_actor_frame_cpu (this thread's CPU time, the one
+// to compare on a loaded machine).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 
 #include "agents/attention/attention_manager.h"
@@ -19,12 +21,23 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// This thread's CPU time (s): wall time on a shared machine also counts other processes' turns.
+double threadCpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct Probe final : public Agent {
-  Probe(std::string n, Phase p, Clock::time_point* mark) : Agent(std::move(n)), phase_(p), mark_(mark) {}
+  Probe(std::string n, Phase p, Clock::time_point* mark, double* cpu) : Agent(std::move(n)), phase_(p), mark_(mark), cpu_(cpu) {}
   Phase phase() const override { return phase_; }
-  void advanceFrame(const FrameContext&) override { *mark_ = Clock::now(); }
+  void advanceFrame(const FrameContext&) override {
+    *mark_ = Clock::now();
+    *cpu_ = threadCpu();
+  }
   Phase phase_;
   Clock::time_point* mark_;
+  double* cpu_;
 };
 
 struct Bench {
@@ -33,6 +46,7 @@ struct Bench {
   std::unique_ptr<EventLog> log;
   std::vector<std::unique_ptr<Actor>> actors;
   Clock::time_point start, end;
+  double startCpu = 0, endCpu = 0;
   static constexpr int kActors = 4;
   static constexpr int kLength = 500;
 
@@ -62,9 +76,9 @@ struct Bench {
       actors.push_back(std::make_unique<Actor>(ab.child(d.id), body, d));
     }
     w->addAgents();
-    t->add<Probe>("probe_start", Phase::World, &start);
+    t->add<Probe>("probe_start", Phase::World, &start, &startCpu);
     for (size_t a = 0; a < actors.size(); ++a) addAttentionAgents(*t, *actors[a], *w, *log, ActorDesc{});
-    t->add<Probe>("probe_end", Phase::Behaviour, &end);
+    t->add<Probe>("probe_end", Phase::Behaviour, &end, &endCpu);
   }
 };
 
@@ -72,7 +86,7 @@ void BM_AttentionPerActorFrame(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   Bench b(n);
   int f = 0;
-  double total = 0;
+  double total = 0, totalCpu = 0;
   int64_t frames = 0;
   b.t->goTo(0);
   for (auto _ : state) {
@@ -86,10 +100,12 @@ void BM_AttentionPerActorFrame(benchmark::State& state) {
     b.t->goTo(f);
     const double s = std::chrono::duration<double>(b.end - b.start).count();
     total += s;
+    totalCpu += b.endCpu - b.startCpu;
     ++frames;
     state.SetIterationTime(s);
   }
   state.counters["us_per_actor_frame"] = frames ? 1e6 * total / (frames * Bench::kActors) : 0;
+  state.counters["us_per_actor_frame_cpu"] = frames ? 1e6 * totalCpu / (frames * Bench::kActors) : 0;
   state.counters["objects"] = n;
 }
 BENCHMARK(BM_AttentionPerActorFrame)->Arg(100)->Arg(1000)->Arg(10000)->UseManualTime()->Unit(benchmark::kMicrosecond);

@@ -4,7 +4,8 @@
 // manager, the navigation agent with its walk generator and reactive hierarchy) - from a probe
 // after the world's agents to a probe after the last navigation agent. The mannequin (Motion) and
 // the frame snapshot are reported separately as the whole frame's time.
-// Counters: us_per_actor_frame (navigation with attention), us_per_actor_frame_total (whole frame).
+// Counters: us_per_actor_frame (navigation with attention), us_per_actor_frame_total (whole frame),
+// wall time; the same with _cpu, this thread's CPU time (what to compare on a loaded machine).
 // Worlds keep the same density whatever the number of actors (the world grows with them).
 // GEPPETTO_BENCH_SMOKE=1 runs only the small sizes for a few frames.
 #include <benchmark/benchmark.h>
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 
 #include "agents/random.h"
 #include "agents/scene/simulation.h"
@@ -21,12 +23,28 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// This thread's CPU time (s): on a shared machine, wall time also counts the time other processes
+// had the core, so the *_cpu counters are the ones to compare across runs.
+double threadCpu() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Mark {
+  Clock::time_point wall;
+  double cpu = 0;
+};
+
 struct Probe final : public Agent {
-  Probe(std::string n, Phase p, Clock::time_point* mark) : Agent(std::move(n)), phase_(p), mark_(mark) {}
+  Probe(std::string n, Phase p, Mark* mark) : Agent(std::move(n)), phase_(p), mark_(mark) {}
   Phase phase() const override { return phase_; }
-  void advanceFrame(const FrameContext&) override { *mark_ = Clock::now(); }
+  void advanceFrame(const FrameContext&) override {
+    mark_->wall = Clock::now();
+    mark_->cpu = threadCpu();
+  }
   Phase phase_;
-  Clock::time_point* mark_;
+  Mark* mark_;
 };
 
 bool smoke() { return std::getenv("GEPPETTO_BENCH_SMOKE") != nullptr; }
@@ -45,9 +63,12 @@ ActorDesc walker(const std::string& id, glm::vec3 from, double yaw, glm::vec3 to
   return a;
 }
 
-// Trees (one per 16 m^2) over a square that grows with the actors; actors cross it from the south
-// edge to the north edge, 4 m apart.
-SceneDescription forest(int actors, bool gating, int frames) {
+// Trees (one per 16 m^2) over a square that grows with the actors. Spread (the forest rows): the
+// actors start on an 8 m lattice through the forest (one per 64 m^2 whatever their number, each
+// midway between tree rows and columns) and walk north out of it. Edge (the layout measured before,
+// kept as its own row): all of them in three rows along the south edge, side / N apart - 0.26 m at
+// 1,000 actors, so their density grows with N and every actor sees a crowd of hundreds.
+SceneDescription forestAt(int actors, bool gating, int frames, bool spread) {
   SceneDescription s;
   s.frames = frames;
   s.seed = 1;
@@ -67,12 +88,18 @@ SceneDescription forest(int actors, bool gating, int frames) {
     s.objects.push_back(t);
   }
   for (int a = 0; a < actors; ++a) {
-    const float x = side * (static_cast<float>(a) + 0.5f) / static_cast<float>(actors);
-    const float z0 = -2.0f - 3.0f * static_cast<float>(a % 3);
+    float x = side * (static_cast<float>(a) + 0.5f) / static_cast<float>(actors);
+    float z0 = -2.0f - 3.0f * static_cast<float>(a % 3);
+    if (spread && actors > 1) {
+      x = 8.0f * static_cast<float>(a % cols) + 4.0f;
+      z0 = 8.0f * static_cast<float>(a / cols) + 2.0f;
+    }
     s.actors.push_back(walker("a" + std::to_string(a), glm::vec3(x, 0, z0), 0, glm::vec3(x, 0, side + 4.0f), gating));
   }
   return s;
 }
+SceneDescription forest(int actors, bool gating, int frames) { return forestAt(actors, gating, frames, true); }
+SceneDescription forestEdge(int actors, bool gating, int frames) { return forestAt(actors, gating, frames, false); }
 
 // Streets 60 m long and 8 m wide side by side, 20 actors on each (10 each way), a bin or a post
 // every 6 m alternately on either side of the middle.
@@ -115,11 +142,11 @@ void run(benchmark::State& state, SceneDescription (*make)(int, bool, int)) {
   const bool gating = state.range(1) != 0;
   const int warm = smoke() ? 2 : 25, measured = smoke() ? 5 : 40;
   Simulation sim(make(actors, gating, warm + measured + 1));
-  Clock::time_point start, end;
+  Mark start, end;
   sim.timeline().add<Probe>("probe_start", Phase::World, &start);
   sim.timeline().add<Probe>("probe_end", Phase::Behaviour, &end);
   for (int f = 0; f < warm; ++f) sim.timeline().goTo(f);
-  double nav = 0, total = 0;
+  double nav = 0, total = 0, navCpu = 0, totalCpu = 0;
   int64_t frames = 0;
   int f = warm;
   for (auto _ : state) {
@@ -128,22 +155,29 @@ void run(benchmark::State& state, SceneDescription (*make)(int, bool, int)) {
       break;
     }
     const auto t0 = Clock::now();
+    const double c0 = threadCpu();
     sim.timeline().goTo(f++);
+    const double c1 = threadCpu();
     const auto t1 = Clock::now();
-    const double s = std::chrono::duration<double>(end - start).count();
+    const double s = std::chrono::duration<double>(end.wall - start.wall).count();
     nav += s;
     total += std::chrono::duration<double>(t1 - t0).count();
+    navCpu += end.cpu - start.cpu;
+    totalCpu += c1 - c0;
     ++frames;
     state.SetIterationTime(s);
   }
   state.counters["us_per_actor_frame"] = frames ? 1e6 * nav / static_cast<double>(frames * actors) : 0;
   state.counters["us_per_actor_frame_total"] = frames ? 1e6 * total / static_cast<double>(frames * actors) : 0;
+  state.counters["us_per_actor_frame_cpu"] = frames ? 1e6 * navCpu / static_cast<double>(frames * actors) : 0;
+  state.counters["us_per_actor_frame_total_cpu"] = frames ? 1e6 * totalCpu / static_cast<double>(frames * actors) : 0;
   state.counters["actors"] = actors;
   state.counters["gating"] = gating ? 1 : 0;
 }
 
 void BM_NavigationForest(benchmark::State& state) { run(state, forest); }
 void BM_NavigationStreet(benchmark::State& state) { run(state, streets); }
+void BM_NavigationForestEdge(benchmark::State& state) { run(state, forestEdge); }
 
 // One iteration per measured frame.
 BENCHMARK(BM_NavigationForest)->Apply([](benchmark::internal::Benchmark* b) {
@@ -153,6 +187,9 @@ BENCHMARK(BM_NavigationForest)->Apply([](benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_NavigationStreet)->Apply([](benchmark::internal::Benchmark* b) {
   for (int n : smoke() ? std::vector<int>{1, 100} : std::vector<int>{1, 100, 1000})
     for (int g : {1, 0}) b->Args({n, g});
+})->Iterations(smoke() ? 5 : 40)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NavigationForestEdge)->Apply([](benchmark::internal::Benchmark* b) {
+  for (int n : smoke() ? std::vector<int>{100} : std::vector<int>{100, 1000}) b->Args({n, 1});
 })->Iterations(smoke() ? 5 : 40)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 }  // namespace
