@@ -5,6 +5,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "agents/scene/document.h"
 #include "agents/scene/overlays.h"
 #include "agents/scene/simulation.h"
 #include "comms/error.h"
@@ -26,7 +27,10 @@ RenderSource openRenderSource(const std::string& scenePath) {
   s.scenePath = scenePath;
   if (scenePath.empty()) return s;
   auto st = std::make_shared<SceneDrawState>();
-  st->sim = std::make_unique<Simulation>(loadScene(scenePath));
+  // Opened as a document so the render shows the edits the viewer saved beside the scene; the
+  // Simulation pointer keeps the document alive.
+  std::shared_ptr<Document> doc = Document::open(scenePath);
+  st->sim = std::shared_ptr<Simulation>(doc, &doc->sim());
   for (BodyPart& part : buildBodyMesh(st->mannequin)) {
     render::MeshData md{part.positions, part.normals, part.indices};
     st->body.emplace_back(std::make_shared<render::Mesh>(std::move(md), part.name), part);
@@ -59,7 +63,7 @@ namespace {
 void addOverlays(Simulation& sim, render::RenderScene& scene) {
   using render::Overlay;
   const glm::vec3 gazeC(1.0f, 0.85f, 0.1f), periC(0.55f, 0.75f, 1.0f), pathC(0.15f, 0.8f, 0.3f), footC(0.1f, 0.5f, 0.15f),
-      collC(0.95f, 0.15f, 0.1f), awareC(0.95f, 0.55f, 0.1f);
+      collC(0.95f, 0.15f, 0.1f), awareC(0.95f, 0.55f, 0.1f), contactC(0.85f, 0.2f, 0.85f);
   auto centreOf = [&](int32_t i) {
     const PhysicalObject& o = sim.world().object(static_cast<uint32_t>(i));
     return o.centre();
@@ -94,6 +98,10 @@ void addOverlays(Simulation& sim, render::RenderScene& scene) {
     for (int32_t i : o.collisions)
       if (valid(i)) addCircle(scene.lines, centreOf(i), sim.world().object(static_cast<uint32_t>(i)).footprintRadius() + 0.2f, collC,
                               Overlay::Collisions, 32, true);
+    for (const glm::vec3& c : o.contacts) {
+      addCross(scene.lines, c, 0.06f, contactC, Overlay::Contacts, true);
+      addCircle(scene.lines, c, 0.08f, contactC, Overlay::Contacts);
+    }
   }
 }
 

@@ -4,6 +4,7 @@
 // actor is stopping for or has just predicted a collision with.
 #include <gtest/gtest.h>
 
+#include "agents/competence/competence_agent.h"
 #include "agents/navigation/navigation_agent.h"
 #include "agents/scene/overlays.h"
 #include "agents/scene/simulation.h"
@@ -62,6 +63,33 @@ TEST(Overlays, EachOverlayShowsItsSource) {
   EXPECT_TRUE(sawGazeOnCrate) << "the immediate request puts the focus on the crate";
   EXPECT_TRUE(sawPath);
   EXPECT_TRUE(sawAware);
+}
+
+// The contact overlay shows where the running competence's contact arguments are: nothing before it
+// starts, then the can (wherever the hand has taken it) and the friend.
+TEST(Overlays, ContactsAreTheRunningCompetencesArguments) {
+  Simulation sim(loadScene(std::string(GEPPETTO_SOURCE_DIR) + "/assets/scenes/competence_drink.json"));
+  const PhysicalObject& can = *sim.world().find("can1");
+  const PhysicalObject& bob = sim.findActor("bob")->body();
+  const auto& comp = dynamic_cast<const CompetenceAgent&>(*sim.timeline().findAgent("competence.anna"));
+  sim.timeline().goTo(0);
+  ASSERT_EQ(overlaysAt(sim)[0].actor, "anna");
+  EXPECT_TRUE(overlaysAt(sim)[0].contacts.empty()) << "no competence runs at frame 0";
+  int running = 0;
+  float canTravel = 0;
+  glm::vec3 first{0.0f};
+  for (int f = 0; f < sim.timeline().length(); f += 3) {
+    sim.timeline().goTo(f);
+    const ActorOverlays o = overlaysAt(sim)[0];
+    if (comp.status().ptr()->phase != CompetenceStatus::Running) continue;
+    ASSERT_EQ(o.contacts.size(), 2u) << "frame " << f;
+    EXPECT_LT(glm::distance(o.contacts[0], *can.position.ptr()), 1e-5f) << "frame " << f;
+    EXPECT_LT(glm::distance(o.contacts[1], *bob.position.ptr()), 1e-5f) << "frame " << f;
+    if (running++ == 0) first = o.contacts[0];
+    canTravel = std::max(canTravel, glm::distance(first, o.contacts[0]));
+  }
+  EXPECT_GT(running, 10);
+  EXPECT_GT(canTravel, 0.1f) << "the can's contact moves with the can as the hand lifts it";
 }
 
 }  // namespace

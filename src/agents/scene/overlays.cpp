@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "agents/competence/competence_agent.h"
 #include "agents/navigation/navigation_agent.h"
 #include "agents/scene/simulation.h"
 #include "comms/comm_bundle.h"
@@ -65,6 +66,8 @@ std::vector<ActorOverlays> overlaysAt(const Simulation& sim) {
     const auto self = static_cast<int32_t>(a->body().index());
     for (const Event& e : sim.events().events())
       if (e.actor == self && (e.type == EventType::CollisionPredicted || e.type == EventType::ImminentInPath)) addUnique(o.collisions, e.object);
+    if (const auto* comp = dynamic_cast<const CompetenceAgent*>(sim.timeline().findAgent("competence." + a->id())))
+      o.contacts = comp->contactPositions();
     out.push_back(std::move(o));
   }
   return out;

@@ -31,6 +31,9 @@ struct ActorOverlays {
   // Objects the actor has detected a collision with this frame (collision_predicted,
   // imminent_in_path) or is stopping or speeding up for.
   std::vector<int32_t> collisions;
+  // Where the contact arguments of the competence being run are (5.3: where the hands will go),
+  // while the actor walks to its place or runs it.
+  std::vector<glm::vec3> contacts;  // m, world
 };
 
 // Samples per unit of spline parameter (one destination to the next).
