@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "agents/body/scene_export.h"
+#include "agents/scene/document.h"
 #include "cli/commands.h"
 
 namespace gp::cli {
@@ -24,11 +25,12 @@ int exportScene(const ExportArgs& a) {
     std::cerr << "geppetto export: give --bvh OUT.bvh (with --actor ID) or --gltf OUT.gltf|OUT.glb\n";
     return kUsage;
   }
-  const SceneDescription scene = loadScene(a.scene);
   SimulationOptions opts;
   opts.seed = a.common.seed;
   opts.sets = a.common.sets;
-  Simulation sim(scene, opts);
+  const auto doc = Document::open(a.scene, opts);  // with the viewer's saved edits
+  const SceneDescription& scene = doc->scene();
+  Simulation& sim = doc->sim();
   const auto [first, last] = parseFrames(a.common.frames, scene.frames);
   if (!a.bvh.empty()) {
     std::string actor = a.actor;

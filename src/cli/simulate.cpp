@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "agents/scene/document.h"
 #include "agents/scene/simulation.h"
 #include "cli/commands.h"
 #ifdef GEPPETTO_HAVE_GUI
@@ -19,11 +20,12 @@ struct SimulateArgs {
 };
 
 int simulate(const SimulateArgs& a) {
-  const SceneDescription scene = loadScene(a.scene);
   SimulationOptions opts;
   opts.seed = a.common.seed;
   opts.sets = a.common.sets;
-  Simulation sim(scene, opts);
+  const auto doc = Document::open(a.scene, opts);  // with the viewer's saved edits
+  const SceneDescription& scene = doc->scene();
+  Simulation& sim = doc->sim();
   const auto [first, last] = parseFrames(a.common.frames, scene.frames);
   std::ofstream file;
   std::ostream* out = &std::cout;

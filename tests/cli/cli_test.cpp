@@ -143,4 +143,30 @@ TEST_F(Cli, ABadFramesRangeIsBadInputNotACrash) {
   EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;
 }
 
+// What the viewer saved beside the scene (its sidecar of keyed edits) is part of the scene for every
+// command: a simulate of a scene whose bin was dragged at frame 5 dumps the bin at its new place from
+// frame 5 on, and where it was before.
+TEST_F(Cli, SimulateIncludesTheViewersSavedEdits) {
+  const std::string scene = write("street.json", kGoodScene);
+  write("street.edits.json", R"({"format": "geppetto-edits/1",
+    "edits": [{"path": "objects.bin.position", "frame": 0, "value": [2, 0, 6], "interp": "step"},
+              {"path": "objects.bin.position", "frame": 5, "value": [4, 0, 6], "interp": "step"}]})");
+  const Result r = run("simulate '" + scene + "' --dump -");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  int frame = 0;
+  for (std::string l; std::getline(lines, l); ++frame) {
+    const bool moved = l.find(R"("bin":{"orientation":[0.0,0.0,0.0,1.0],"position":[4.0,0.0,6.0]})") != std::string::npos;
+    const bool home = l.find(R"("bin":{"orientation":[0.0,0.0,0.0,1.0],"position":[2.0,0.0,6.0]})") != std::string::npos;
+    EXPECT_EQ(moved, frame >= 5) << "frame " << frame << ": " << l.substr(0, 300);
+    EXPECT_EQ(home, frame < 5) << "frame " << frame << ": " << l.substr(0, 300);
+  }
+  EXPECT_EQ(frame, 10);
+  // A broken sidecar is bad input naming it, not silently ignored.
+  write("street.edits.json", R"({"format": "geppetto-edits/1", "edits": [{"path": "objects.nothing.position", "frame": 5, "value": [4, 0, 6]}]})");
+  const Result bad = run("simulate '" + scene + "' --dump -");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("street.edits.json: edits[0]"), std::string::npos) << bad.err;
+}
+
 }  // namespace

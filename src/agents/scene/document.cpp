@@ -73,8 +73,9 @@ void writeAtomically(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-Document::Document(SceneDescription scene, std::string path) : scene_(std::move(scene)), path_(std::move(path)) {
-  sim_ = std::make_unique<Simulation>(scene_);
+Document::Document(SceneDescription scene, std::string path, SimulationOptions options)
+    : scene_(std::move(scene)), path_(std::move(path)), options_(std::move(options)) {
+  sim_ = std::make_unique<Simulation>(scene_, options_);
 }
 
 Document::~Document() = default;
@@ -84,8 +85,8 @@ std::string Document::sidecarPath(const std::string& scenePath) {
   return (p.parent_path() / (p.stem().string() + ".edits.json")).string();
 }
 
-std::unique_ptr<Document> Document::open(const std::string& path) {
-  auto d = std::make_unique<Document>(loadScene(path), path);
+std::unique_ptr<Document> Document::open(const std::string& path, SimulationOptions options) {
+  auto d = std::make_unique<Document>(loadScene(path), path, std::move(options));
   const std::string side = sidecarPath(path);
   if (!std::filesystem::exists(side)) return d;
   std::ifstream in(side);
@@ -390,7 +391,7 @@ double Document::setCompetenceParam(const std::string& actorId, size_t invocatio
 }
 
 void Document::rebuild() {
-  auto sim = std::make_unique<Simulation>(scene_);
+  auto sim = std::make_unique<Simulation>(scene_, options_);
   sim_.swap(sim);
   ++generation_;
   auto replay = [&](const KeyChange& k) { write(commAt(k.path), k.frame, k.after); };

@@ -34,10 +34,13 @@ namespace gp {
 class Document {
  public:
   // A document on a description (path: where save() writes; empty: save needs a path).
-  explicit Document(SceneDescription scene, std::string path = {});
+  // options: the seed override and --set overrides of the command line, kept for every rebuild.
+  explicit Document(SceneDescription scene, std::string path = {}, SimulationOptions options = {});
   ~Document();
   // Loads a scene file and its sidecar of edits (if any). Throws gp::Error.
-  static std::unique_ptr<Document> open(const std::string& path);
+  // Every command line tool that reads a scene opens it this way, so that what it simulates,
+  // renders or exports includes the edits the viewer saved beside the scene.
+  static std::unique_ptr<Document> open(const std::string& path, SimulationOptions options = {});
   static std::string sidecarPath(const std::string& scenePath);
 
   Simulation& sim() { return *sim_; }
@@ -167,6 +170,7 @@ class Document {
   SceneDescription scene_;
   std::string path_;
   std::unique_ptr<Simulation> sim_;
+  SimulationOptions options_;
   std::vector<KeyChange> baseline_;  // edits read from the sidecar (not undoable)
   std::vector<Command> history_;
   size_t done_ = 0;  // commands [0, done_) are applied
