@@ -81,7 +81,7 @@ void codeAligned(std::vector<uint8_t>& out, const uint8_t* nw, const uint8_t* ba
 
 uint32_t segStart(std::span<const uint32_t> ends, size_t s) { return s == 0 ? 0 : ends[s - 1]; }
 
-void encode(std::vector<uint8_t>& out, const std::vector<uint8_t>& nw, std::span<const uint32_t> nEnds,
+void encode(std::vector<uint8_t>& out, std::span<const uint8_t> nw, std::span<const uint32_t> nEnds,
             const std::vector<uint8_t>& base, std::span<const uint32_t> bEnds) {
   const size_t k = nEnds.size();
   size_t s = 0;
@@ -156,7 +156,10 @@ void FrameCache::resize(int frames) {
   entries_.resize(static_cast<size_t>(frames));
 }
 
-size_t FrameCache::footprint(const Entry& e) const { return e.data.size() + e.segEnds.size() * sizeof(uint32_t); }
+// What the allocator handed out for the entry, so the budget bounds the memory really held.
+size_t FrameCache::footprint(const Entry& e) const {
+  return e.data.capacity() + e.segEnds.capacity() * sizeof(uint32_t);
+}
 
 void FrameCache::drop(int f) {
   Entry& e = entries_[f];
@@ -179,7 +182,7 @@ void FrameCache::drop(int f) {
   evictable_.erase(f);
 }
 
-void FrameCache::store(int frame, std::vector<uint8_t>&& blob, int shownFrame, std::span<const uint32_t> segmentEnds) {
+void FrameCache::store(int frame, std::span<const uint8_t> blob, int shownFrame, std::span<const uint32_t> segmentEnds) {
   if (frame < 0 || frame >= static_cast<int>(entries_.size())) return;
   if (has(frame)) drop(frame);
   const uint32_t whole[1] = {static_cast<uint32_t>(blob.size())};
@@ -191,18 +194,17 @@ void FrameCache::store(int frame, std::vector<uint8_t>&& blob, int shownFrame, s
   e.stored = true;
   const int b = frame - frame % interval_;
   if (b != frame && has(b) && entries_[b].base < 0 && entries_[b].segEnds.size() == ends.size()) {
-    std::vector<uint8_t> code;
-    code.reserve(blob.size() / 4 + 16);
-    encode(code, blob, ends, entries_[b].data, entries_[b].segEnds);
-    if (code.size() < blob.size()) {
-      e.data.assign(code.begin(), code.end());  // exact size: the reserve above over-allocates
+    code_.clear();
+    encode(code_, blob, ends, entries_[b].data, entries_[b].segEnds);
+    if (code_.size() < blob.size()) {
+      e.data.assign(code_.begin(), code_.end());  // exact size
       e.base = b;
       ++entries_[b].dependents;
       ++deltas_;
     }
   }
   if (e.base < 0) {
-    e.data = std::move(blob);
+    e.data.assign(blob.begin(), blob.end());
     e.segEnds.assign(ends.begin(), ends.end());
   }
   bytes_ += footprint(e);

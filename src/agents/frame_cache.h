@@ -34,15 +34,16 @@ class FrameCache {
   // next call with the same scratch or the next change to the cache).
   std::span<const uint8_t> view(int frame, std::vector<uint8_t>& scratch) const;
   std::vector<uint8_t> get(int frame) const;  // a decoded copy
-  // Stores a frame's blob, then evicts as needed to stay within the budget. segmentEnds: the end
-  // offset of each segment of the blob, ascending, the last equal to its size (empty: one segment).
-  void store(int frame, std::vector<uint8_t>&& blob, int shownFrame, std::span<const uint32_t> segmentEnds = {});
+  // Stores a copy of a frame's blob (at its exact size, whole or coded), then evicts as needed to
+  // stay within the budget. segmentEnds: the end offset of each segment of the blob, ascending, the
+  // last equal to its size (empty: one segment).
+  void store(int frame, std::span<const uint8_t> blob, int shownFrame, std::span<const uint32_t> segmentEnds = {});
   void dropFrom(int frame);  // frames >= frame are stale
   void clear() { dropFrom(0); }
   // The largest cached frame <= frame, or -1.
   int latestAtOrBefore(int frame) const;
 
-  size_t bytes() const { return bytes_; }        // memory held, as stored (deltas coded)
+  size_t bytes() const { return bytes_; }        // memory held by the stored frames (allocated capacity)
   size_t rawBytes() const { return rawBytes_; }  // what the cached frames would take uncoded
   size_t budget() const { return budget_; }
   void setBudget(size_t bytes, int shownFrame);
@@ -69,6 +70,7 @@ class FrameCache {
   std::vector<Entry> entries_;
   std::set<int> cached_;     // every cached frame
   std::set<int> evictable_;  // cached frames that are not checkpoints
+  std::vector<uint8_t> code_;  // a delta being coded, reused (copied out at its exact size)
   size_t bytes_ = 0, rawBytes_ = 0, budget_ = 0, evictions_ = 0, deltas_ = 0;
   int interval_ = 16;
 };

@@ -136,8 +136,8 @@ void Timeline::deliver(Agent& agent, CommBase& comm) {
   --deliverDepth_;
 }
 
-std::vector<uint8_t> Timeline::snapshot(std::vector<uint32_t>* segmentEnds) const {
-  std::vector<uint8_t> blob;
+void Timeline::snapshotInto(std::vector<uint8_t>& blob, std::vector<uint32_t>* segmentEnds) const {
+  blob.clear();
   blob.reserve(stats_.lastBlobBytes + 64);
   StateWriter w(blob);
   // One segment per writer, so the cache can compare a frame with its base writer by writer.
@@ -154,7 +154,6 @@ std::vector<uint8_t> Timeline::snapshot(std::vector<uint32_t>* segmentEnds) cons
     cut();
   }
   if (blob.size() > UINT32_MAX) throw Error("a frame's state is larger than 4 GB");
-  return blob;
 }
 
 void Timeline::load(int frame) {
@@ -201,9 +200,9 @@ void Timeline::computeNext() {
   ++stats_.framesComputed;
   if (stats_.firstComputed < 0 || f < stats_.firstComputed) stats_.firstComputed = f;
   stats_.lastComputed = std::max(stats_.lastComputed, f);
-  auto blob = snapshot(&segmentEnds_);
-  stats_.lastBlobBytes = blob.size();
-  cache_.store(f, std::move(blob), f, segmentEnds_);
+  snapshotInto(snapshotBuf_, &segmentEnds_);
+  stats_.lastBlobBytes = snapshotBuf_.size();
+  cache_.store(f, snapshotBuf_, f, segmentEnds_);
   if (f >= validEnd_) validEnd_ = f + 1;
 }
 

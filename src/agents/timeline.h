@@ -91,7 +91,11 @@ class Timeline final : public CommHost, public RandomSource {
   void unregisterComm(CommBase& c) override;
 
   // The live state as the cache would store it (tests compare these bit for bit).
-  std::vector<uint8_t> captureState() const { return snapshot(); }
+  std::vector<uint8_t> captureState() const {
+    std::vector<uint8_t> blob;
+    snapshotInto(blob, nullptr);
+    return blob;
+  }
 
   FrameContext context(int frame) const { return FrameContext{frame, timeOf(frame), dt(), fps_}; }
 
@@ -101,7 +105,8 @@ class Timeline final : public CommHost, public RandomSource {
   void computeNext();          // computes frame_ + 1 from the loaded state of frame_
   void load(int frame);        // restores a cached frame
   void bringTo(int frame);     // loads the state of a frame < validEnd (cached, or replayed)
-  std::vector<uint8_t> snapshot(std::vector<uint32_t>* segmentEnds = nullptr) const;
+  // Writes every stateful comm's and agent's state into blob (cleared first, capacity kept).
+  void snapshotInto(std::vector<uint8_t>& blob, std::vector<uint32_t>* segmentEnds) const;
 
   double fps_;
   int length_;
@@ -113,6 +118,10 @@ class Timeline final : public CommHost, public RandomSource {
   FrameCache cache_;
   std::vector<uint8_t> loadScratch_;     // a delta-coded frame decoded for loading
   std::vector<uint32_t> segmentEnds_;    // the segments of the last snapshot
+  // The frame just computed, written here and copied into the cache at its exact size: one buffer
+  // reused every frame rather than a fresh multi-megabyte blob, which fragmented the heap until the
+  // process held twice the cache's budget.
+  std::vector<uint8_t> snapshotBuf_;
   int frame_ = -1;
   bool loadedValid_ = false;  // the live state is that of frame_ and is current
   int validEnd_ = 0;
