@@ -10,6 +10,7 @@ namespace gp {
 
 namespace {
 bool finite2(glm::vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+constexpr float kClosingTolerance = 0.02f;  // m, a body this near the curve's end stands without a closing step
 }  // namespace
 
 WalkGenerator::WalkGenerator(std::shared_ptr<const WalkCycle> cycle, WalkGeneratorParams p)
@@ -108,31 +109,56 @@ void WalkGenerator::plan() {
   const float sl = cycle_->stepLength() * transforms_.extentLength;
   const float side = 0.5f * cycle_->stepVector(b).x;
   const float toeOut = cycle_->foot(b, land).yaw;
-  const PlannedStep ps = planStep(spline_, targetT_, sl, side, toeOut, params_.planner);
-  if (ps.atEnd && glm::length(ps.centre - centre_) < 0.1f * sl) {
-    // Already there: stand.
-    walking_ = 0;
-    pending_.clear();
-    return;
-  }
-  while (passed_ + 2 <= static_cast<int>(spline_.maxParameter()) && ps.t >= static_cast<float>(passed_ + 2) - 1e-3f &&
-         !pending_.empty()) {
-    pending_.erase(pending_.begin());
-    ++passed_;
-  }
-  if (ps.atEnd) pending_.clear();
-  target_ = ps.foot;
-  targetT_ = ps.t;
-  centre_ = ps.centre;
-  centreYaw_ = curveYaw(spline_, ps.t);
-  arriving_ = ps.atEnd ? 1 : 0;
-  // diff, split half and half so that the landing foot meets the target exactly.
-  const PlanarFrame q = anchor_.inverse() * target_;
+  // diff for a footfall, split half and half so that the landing foot meets it exactly: the
+  // planted foot's warp is minus half of it (p, yaw), the moving foot's plus half.
   const PlanarFrame la = cycle_->foot(a, land).planar(), lb = cycle_->foot(b, land).planar();
-  const float dyaw = wrapAngle(la.yaw - lb.yaw + q.yaw);
-  const glm::vec2 dp = la.p - lb.p + rotateYaw(q.p, la.yaw - 0.5f * dyaw);
-  end_[a] = {-0.5f * dp, -0.5f * dyaw};
-  end_[b] = {0.5f * dp, 0.5f * dyaw};
+  auto diff = [&](const PlanarFrame& footfall) {
+    const PlanarFrame q = anchor_.inverse() * footfall;
+    const float dyaw = wrapAngle(la.yaw - lb.yaw + q.yaw);
+    return Offset{la.p - lb.p + rotateYaw(q.p, la.yaw - 0.5f * dyaw), dyaw};
+  };
+  if (arriving_ == 1) {
+    // The closing step: the arriving step put the leading foot at the curve's end with the body
+    // still behind it, between the feet. People stop by bringing the trailing foot up, which
+    // carries the body over the end, where it was asked to stand. The footfall is placed where the
+    // warp below leaves the body on the end: the body at the landing is the planted foot's frame
+    // less that foot's warp, which moves by half of any change of the footfall.
+    const glm::vec2 goal = centre_;
+    if (glm::length(goal - body().p) < kClosingTolerance) {  // there already: stand
+      walking_ = arriving_ = 0;
+      return;
+    }
+    target_ = {centre_ + rotateYaw({side, 0.0f}, centreYaw_), wrapAngle(centreYaw_ + toeOut)};
+    for (int it = 0; it < 4; ++it) {
+      const Offset d = diff(target_);
+      const glm::vec2 err = goal - (anchor_ * warped(a, land, {-0.5f * d.p, -0.5f * d.yaw}).inverse()).p;
+      if (glm::length(err) < 1e-4f) break;
+      target_.p += 2.0f * err;
+    }
+    arriving_ = 2;
+  } else {
+    const PlannedStep ps = planStep(spline_, targetT_, sl, side, toeOut, params_.planner);
+    if (ps.atEnd && glm::length(ps.centre - centre_) < 0.1f * sl) {
+      // Already there: stand.
+      walking_ = 0;
+      pending_.clear();
+      return;
+    }
+    while (passed_ + 2 <= static_cast<int>(spline_.maxParameter()) && ps.t >= static_cast<float>(passed_ + 2) - 1e-3f &&
+           !pending_.empty()) {
+      pending_.erase(pending_.begin());
+      ++passed_;
+    }
+    if (ps.atEnd) pending_.clear();
+    target_ = ps.foot;
+    targetT_ = ps.t;
+    centre_ = ps.centre;
+    centreYaw_ = curveYaw(spline_, ps.t);
+    arriving_ = ps.atEnd ? 1 : 0;
+  }
+  const Offset d = diff(target_);
+  end_[a] = {-0.5f * d.p, -0.5f * d.yaw};
+  end_[b] = {0.5f * d.p, 0.5f * d.yaw};
 }
 
 void WalkGenerator::land() {
@@ -167,7 +193,8 @@ void WalkGenerator::advance(float dt, WalkFrame& out) {
       const float rest = elapsed_ - duration_;
       out.landed = 1 - planted_;
       land();
-      if (arriving_) {
+      if (arriving_ == 2 || (arriving_ == 1 && !pending_.empty())) {
+        // Stood (after the closing step), or new destinations came during the arriving step.
         walking_ = 0;
         arriving_ = 0;
       } else {
