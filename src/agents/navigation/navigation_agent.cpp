@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <new>
 
 #include "agents/attention/attention_manager.h"
@@ -42,6 +43,13 @@ constexpr float kReportAgain = 1.0f;     // s: a collision confirmed again after
 constexpr double kMonitorInterval = 0.8; // s: between the looks at an obstacle passed on
 constexpr double kMonitorMinDistance = 0.5;  // m: the looks end as the obstacle is passed
 constexpr float kCrossingLookAhead = 2.5f;   // m: while stepping over, the gaze goes this far ahead on the path
+// deg: an obstacle in the path whose nearest edge is within this angle of the gaze direction (in
+// the floor plane) is in central vision and captures attention - roughly the useful field of view
+// around the point of gaze (project constant; the thesis gives none).
+constexpr float kCentralDeg = 10.0f;
+// s: an obstacle still in the path and in central vision this long after the last look at it
+// captures attention again (a judgement made from afar, or while turning, is renewed).
+constexpr float kRecapture = 1.0f;
 
 glm::vec2 xz(glm::vec3 v) { return {v.x, v.z}; }
 glm::vec2 leftOf(glm::vec2 f) { return {f.y, -f.x}; }
@@ -152,6 +160,7 @@ NavigationAgent::NavigationAgent(Actor& actor, World& world, EventLog& log, cons
       layer_(actor.bundle().child("motion").addContinuous<PoseLayer>("walk", PoseLayer{}, {"the walk generator's pose layer"})),
       immediateTtc_(&actor.attention().get<double>("immediate_ttc")),
       radius_(&actor.attention().get<double>("perception_radius")),
+      monitorProbability_(&actor.attention().get<double>("peripheral_monitor_probability")),
       walker_(cycle_) {
   request_.setTransient(true);
   request_.subscribe(*this);
@@ -189,6 +198,7 @@ NavigationAgent::Params NavigationAgent::params() const {
   p.maxSpeed = get(iMax);
   p.gating = get(iGating) != 0;
   p.immediateTtc = *immediateTtc_->ptr();
+  p.monitorProbability = *monitorProbability_->ptr();
   p.radius = *radius_->ptr();
   return p;
 }
@@ -216,6 +226,7 @@ void NavigationAgent::reset() {
   requests_.clear();
   threats_.clear();
   inPath_.clear();
+  captured_.clear();
   fix_ = Fixation{};
   layerWeight_ = 0;
   faceYaw_ = 0;
@@ -371,37 +382,105 @@ NavigationAgent::Threat* NavigationAgent::findThreat(int32_t object) {
   return nullptr;
 }
 
-// Path vision: obstacles entering the corridor ahead are sent to attention, once per entry.
-void NavigationAgent::pathVision(const Params& p, const FrameContext&) {
+// Path vision (4.4.6, 6.3): obstacles in the corridor ahead that the actor can see. One entering
+// it is judged once: an immediate gaze when it is moving into the path or its TTC is low, else a
+// monitor request with the set probability (attention.peripheral_monitor_probability, one keyed
+// draw per entry), and it joins the aware list either way. An obstacle in the path near the centre
+// of the gaze (within kCentralDeg of it) is seen, not just glimpsed: it captures attention (an
+// immediate glance at the nearest such one, again kRecapture after the last look at it while it
+// stays in the corridor), so an actor looking where it is going fixates what is in its way and one
+// looking around does not.
+void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
   std::vector<int32_t> now;
+  std::vector<Captured> captured;
+  const float now_ = static_cast<float>(ctx.time);
   if (walker_.walking()) {
     const PlanarFrame b = walker_.body();
     const glm::vec2 fwd = heading(), left = leftOf(fwd);
     const glm::vec3 eye = eyePosition(actor_), gaze = gazeDirection(actor_);
+    const glm::vec2 gazeFlat = xz(gaze);
+    const float gazeLen = glm::length(gazeFlat);
     const float reach = std::min(static_cast<float>(p.radius), kPathLookahead);
     const uint32_t self = actor_.body().index();
     const float speed = walkSpeed();
+    const int32_t focus =
+        focusKind_ && focusObject_ && focusKind_->hasValue() && *focusKind_->ptr() == 1 ? *focusObject_->ptr() : -1;
+    RandomStream rng = random("path_vision");
+    const bool busy = lookSource_ && lookSource_->hasValue() && *lookSource_->ptr() == static_cast<int>(LookSource::Immediate);
+    int32_t central = -1;
+    float centralAlong = 1e30f;
     world_.inCone(glm::vec3(b.p.x, 0, b.p.y), glm::vec3(fwd.x, 0, fwd.y), 90.0f, reach, [&](const PhysicalObject& o) {
       if (o.index() == self || !obstacle(o)) return;
+      const int32_t id = static_cast<int32_t>(o.index());
       const Footprint fp = objectFootprint(o);
       const glm::vec2 r = fp.centre - b.p;
       const float along = glm::dot(r, fwd) - fp.halfWidthAlong(fwd);
       if (along <= 0 || along > reach) return;
       if (std::fabs(glm::dot(r, left)) > fp.halfWidthAlong(left) + kBodyRadius + kCorridorMargin) return;
       if (!vision::inPeripheralVision(eye, gaze, o.centre())) return;
-      now.push_back(static_cast<int32_t>(o.index()));
-      if (std::binary_search(inPath_.begin(), inPath_.end(), static_cast<int32_t>(o.index()))) return;
-      const float closing = speed - glm::dot(xz(seenVelocity(o)), fwd);
-      const float ttc = closing > 1e-3f ? along / closing : 1e30f;
-      // Something moving into the path captures attention at once; a still obstacle is monitored.
-      const bool approaching = glm::length(xz(seenVelocity(o))) >= kStillSpeed && closing > speed + kStillSpeed;
-      sendRequest(ttc < p.immediateTtc || approaching ? AttentionRequest::Immediate : AttentionRequest::Monitor,
-                  static_cast<int32_t>(o.index()), !approaching);
-      sendRequest(AttentionRequest::Aware, static_cast<int32_t>(o.index()), false);
+      now.push_back(id);
+      const bool seenBefore = std::binary_search(inPath_.begin(), inPath_.end(), id);
+      if (!seenBefore) {
+        const float closing = speed - glm::dot(xz(seenVelocity(o)), fwd);
+        const float ttc = closing > 1e-3f ? along / closing : 1e30f;
+        // Something moving into the path captures attention at once; a still obstacle may be monitored.
+        const bool approaching = glm::length(xz(seenVelocity(o))) >= kStillSpeed && closing > speed + kStillSpeed;
+        if (ttc < p.immediateTtc || approaching) sendRequest(AttentionRequest::Immediate, id, !approaching);
+        else if (rng.chance(p.monitorProbability)) sendRequest(AttentionRequest::Monitor, id, false);
+        sendRequest(AttentionRequest::Aware, id, false);
+      }
+      // Central vision, unless it is being dealt with or was looked at within kRecapture.
+      const auto seen = std::lower_bound(captured_.begin(), captured_.end(), id,
+                                         [](const Captured& c, int32_t i) { return c.object < i; });
+      float lastLook = -1e30f;
+      if (seen != captured_.end() && seen->object == id) lastLook = seen->time;
+      if (focus == id) lastLook = now_;
+      if (lastLook > -1e30f) captured.push_back(Captured{lastLook, id});
+      if (now_ - lastLook < kRecapture) return;
+      if (busy || findThreat(id) || gazeLen < 1e-4f) return;
+      const glm::vec2 toObj = fp.centre - xz(eye);
+      const float dist = glm::length(toObj);
+      if (dist < 1e-3f) return;
+      const float off = std::acos(std::clamp(glm::dot(toObj / dist, gazeFlat / gazeLen), -1.0f, 1.0f));
+      const float halfAngle = std::asin(std::min(1.0f, fp.halfWidthAlong(leftOf(toObj / dist)) / dist));
+      if (off - halfAngle > glm::radians(kCentralDeg)) return;
+      if (along < centralAlong) {
+        central = id;
+        centralAlong = along;
+      }
     });
+    // The nearest one in central vision is asked for (it counts as captured once it is fixated;
+    // not while an immediate look holds the eyes, which would refuse it).
+    if (central >= 0) {
+      sendRequest(AttentionRequest::Immediate, central, true);
+      sendRequest(AttentionRequest::Aware, central, false);
+    }
   }
   std::sort(now.begin(), now.end());
+  std::sort(captured.begin(), captured.end(), [](const Captured& a, const Captured& b) { return a.object < b.object; });
+  entered_.clear();
+  std::set_difference(now.begin(), now.end(), inPath_.begin(), inPath_.end(), std::back_inserter(entered_));
   inPath_ = std::move(now);
+  captured_ = std::move(captured);
+}
+
+// How close the path the actor is walking (the walk generator's curve from where the body is, for
+// `ahead` metres along it) comes to a footprint (m). The straight line ahead is not where the actor
+// goes when its curve bends - through a doorway, say, past the wall beside it.
+static float pathClearance(const WalkGenerator& walker, const Footprint& fp, float ahead) {
+  const KochanekBartelsSpline& s = walker.path();
+  if (!walker.walking() || s.points().size() < 2) return -1.0f;
+  const float t0 = s.nearestParameter(walker.body().p);
+  glm::vec2 prev = s.point(t0);
+  float best = fp.distanceTo(prev), along = 0.0f;
+  for (float t = t0; t < s.maxParameter() && along < ahead;) {
+    t = std::min(s.maxParameter(), t + 0.05f);
+    const glm::vec2 q = s.point(t);
+    along += glm::length(q - prev);
+    prev = q;
+    best = std::min(best, fp.distanceTo(q));
+  }
+  return best;
 }
 
 void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx) {
@@ -421,7 +500,21 @@ void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx)
     const glm::vec3 ov = seenVelocity(o);
     const vision::CollisionJudgement j =
         vision::judgeCollision(start, end, boxAt(objStart, oriStart, o), boxAt(*o.position.ptr(), *o.orientation.ptr(), o), ov, cp);
-    if (!j.collision()) return;
+    if (!j.collision()) {
+      // 6.3.1 footnote 2: for a still object on the path the angle test is not needed - there will
+      // be a collision unless the actor changes direction - and while the actor is turning (round
+      // another obstacle) its bearing changes anyway. Fixated, it is on a collision course when the
+      // walked curve runs into it.
+      if (glm::length(xz(ov)) >= kStillSpeed) return;
+      const Footprint fp = objectFootprint(o);
+      const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(o, p.clearance));
+      const float dist = glm::length(fp.centre - walker_.body().p);
+      if (dist > kPathLookahead || glm::dot(fp.centre - walker_.body().p, fwd) <= 0) return;
+      const float c = pathClearance(walker_, fp, std::min(kPathLookahead, dist + 2.0f));
+      if (c < 0 || c > kBodyRadius + room) return;
+      passOn(static_cast<int32_t>(o.index()), dist / std::max(speed, 0.1f), false, p, ctx);
+      return;
+    }
     const float ttc = j.ttc.seconds.value_or(-1.0f);
     if (j.verdict != vision::CollisionVerdict::InContact && !(ttc > 0)) return;
     const Footprint fp = objectFootprint(o);
@@ -494,9 +587,22 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
     passOn(static_cast<int32_t>(o.index()), a.time, true, p, ctx);
   };
   if (p.gating) {
+    // 6.3.1 footnote 2: it is the peripheral vision agent watching the path that passes such an
+    // object straight on - one the actor is aware of and can see now (in the periphery of its
+    // gaze); an actor looking well away from its path does not see what it is about to walk into.
+    // A still obstacle is judged by that agent when it comes into the path ahead (entered_, this
+    // frame's newcomers to the corridor): seen then with a low TTC it goes straight on; seen
+    // earlier, it had its chance of a monitor request or a look. A moving one is watched in the
+    // periphery every frame (it may come into the path at any time).
     if (!aware_ || !aware_->hasValue()) return;
+    const glm::vec3 eye = eyePosition(actor_), gaze = gazeDirection(actor_);
     for (int32_t i : *aware_->ptr())
-      if (i >= 0 && static_cast<size_t>(i) < world_.size()) test(world_.object(static_cast<uint32_t>(i)));
+      if (i >= 0 && static_cast<size_t>(i) < world_.size()) {
+        const PhysicalObject& o = world_.object(static_cast<uint32_t>(i));
+        if (!vision::inPeripheralVision(eye, gaze, o.centre())) continue;
+        if (glm::length(xz(seenVelocity(o))) < kStillSpeed && !std::binary_search(entered_.begin(), entered_.end(), i)) continue;
+        test(o);
+      }
   } else {
     scratch_.clear();
     world_.within(glm::vec3(b.p.x, 0, b.p.y), std::max(1.0f, speed * static_cast<float>(p.imminentTtc) + 3.0f),
@@ -511,25 +617,6 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
 bool NavigationAgent::plannedAround(const PhysicalObject& o) const {
   return planner_ && !*o.person.ptr() && !*o.moving.ptr() && glm::length(xz(seenVelocity(o))) < kStillSpeed &&
          !(o.feature("step_over").value_or(0.0) > 0);
-}
-
-// How close the path the actor is walking (the walk generator's curve from where the body is, for
-// `ahead` metres along it) comes to a footprint (m). The straight line ahead is not where the actor
-// goes when its curve bends - through a doorway, say, past the wall beside it.
-static float pathClearance(const WalkGenerator& walker, const Footprint& fp, float ahead) {
-  const KochanekBartelsSpline& s = walker.path();
-  if (!walker.walking() || s.points().size() < 2) return -1.0f;
-  const float t0 = s.nearestParameter(walker.body().p);
-  glm::vec2 prev = s.point(t0);
-  float best = fp.distanceTo(prev), along = 0.0f;
-  for (float t = t0; t < s.maxParameter() && along < ahead;) {
-    t = std::min(s.maxParameter(), t + 0.05f);
-    const glm::vec2 q = s.point(t);
-    along += glm::length(q - prev);
-    prev = q;
-    best = std::min(best, fp.distanceTo(q));
-  }
-  return best;
 }
 
 void NavigationAgent::passOn(int32_t object, float ttc, bool imminent, const Params& p, const FrameContext& ctx) {
@@ -612,12 +699,29 @@ void NavigationAgent::walkAround(Threat& t, const Params& p) {
     pts.push_back(q);
     own.push_back(t.object);
   }
+  // The rest of the route, with the new points put in where they come along the heading: ahead of
+  // the rest when this obstacle is the nearest, but after the detour round a nearer obstacle (a far
+  // obstacle's detour put first would cut that one short and walk into it).
   const auto& cur = walker_.destinations();
+  std::vector<glm::vec2> rest;
+  std::vector<int32_t> restOwn;
   for (size_t i = 0; i < cur.size(); ++i)
     if (owners_[i] != t.object) {
-      pts.push_back(cur[i]);
-      own.push_back(owners_[i]);
+      rest.push_back(cur[i]);
+      restOwn.push_back(owners_[i]);
     }
+  if (!pts.empty()) {
+    const float first = glm::dot(pts.front() - b.p, fwd);
+    size_t k = 0;
+    while (k < rest.size() && restOwn[k] >= 0 && glm::dot(rest[k] - b.p, fwd) < first) ++k;
+    pts.insert(pts.begin(), rest.begin(), rest.begin() + static_cast<long>(k));
+    own.insert(own.begin(), restOwn.begin(), restOwn.begin() + static_cast<long>(k));
+    pts.insert(pts.end(), rest.begin() + static_cast<long>(k), rest.end());
+    own.insert(own.end(), restOwn.begin() + static_cast<long>(k), restOwn.end());
+  } else {
+    pts = rest;
+    own = restOwn;
+  }
   if (pts.empty()) return;
   setRoute(pts, own);
   t.action = 1;
@@ -1012,6 +1116,7 @@ void NavigationAgent::saveState(StateWriter& w) const {
   saveValue(w, requests_);
   saveValue(w, threats_);
   saveValue(w, inPath_);
+  saveValue(w, captured_);
   w.pod(fix_);
   w.pod(layerWeight_);
   w.pod(faceYaw_);
@@ -1036,6 +1141,7 @@ void NavigationAgent::loadState(StateReader& r) {
   loadValue(r, requests_);
   loadValue(r, threats_);
   loadValue(r, inPath_);
+  loadValue(r, captured_);
   r.pod(fix_);
   r.pod(layerWeight_);
   r.pod(faceYaw_);

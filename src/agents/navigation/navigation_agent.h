@@ -4,14 +4,19 @@
 // the reactive hierarchy of thesis 6.2.2-6.3 over it, led by attention (6.3):
 //  * path vision (the second peripheral vision agent of Figure 6.7): an obstacle entering the
 //    corridor ahead of a walking actor is sent to the attention manager - immediate when its TTC
-//    is below attention.immediate_ttc, else a monitor request - and joins the aware list;
+//    is below attention.immediate_ttc, else a monitor request with probability
+//    attention.peripheral_monitor_probability (4.4.6) - and joins the aware list; one in the
+//    corridor near the centre of the gaze captures attention (an immediate glance);
 //  * collision detection only for the object the actor FIXATES (gaze.focus_object): the bearing
 //    at the fixation's start and now go to the constant-angle test (world/vision/
 //    collision_detector.h); a collision with positive TTC, confirmed by the two motions' miss
 //    distance being under the body's radius plus the obstacle's half-width, is reported
 //    (`collision_predicted`, value = TTC) and passed on to the walking agents below;
-//  * an object of the aware list in the path with TTC under walking.imminent_ttc goes straight to
-//    them (`imminent_in_path`, 6.3.1 footnote 2);
+//    A fixated still object the walked curve runs into is a collision too (6.3.1 footnote 2: the
+//    angle test is not needed for what lies on the path, and it misjudges while the actor turns);
+//  * an object of the aware list in the path with TTC under walking.imminent_ttc, seen in the
+//    periphery now, goes straight to them (`imminent_in_path`, 6.3.1 footnote 2) - a still one
+//    only on the frame it comes into the path ahead (seen earlier, it had its chance of a look);
 //  * with walking.attention_gating false every avoid object within the perception radius is tested
 //    every frame instead (the bearing change extrapolated over a 0.3 s virtual fixation);
 //  * frontal collisions: walk around (`walk_around`): control points beside the obstacle where the
@@ -106,7 +111,7 @@ class NavigationAgent final : public Agent {
  private:
   struct Params {
     double speedModifier, safeTtc, stopTtc, imminentTtc, speedUpModifier, speedUpExtent, clearance, angleTol,
-        rightBias, maxSpeed, immediateTtc, radius;
+        rightBias, maxSpeed, immediateTtc, monitorProbability, radius;
     bool gating;
   };
   Params params() const;
@@ -172,6 +177,7 @@ class NavigationAgent final : public Agent {
   std::vector<const CommBase*> walkingParams_;
   const Comm<double>* immediateTtc_;
   const Comm<double>* radius_;
+  const Comm<double>* monitorProbability_;
   const Comm<int>* focusKind_ = nullptr;
   const Comm<int>* focusObject_ = nullptr;
   const Comm<int>* lookSource_ = nullptr;
@@ -185,6 +191,11 @@ class NavigationAgent final : public Agent {
   std::vector<WalkRequest> requests_;    // received since the last frame
   std::vector<Threat> threats_;
   std::vector<int32_t> inPath_;          // sorted: obstacles in the corridor ahead last frame
+  struct Captured {
+    float time;      // s, scene time of the last look at it
+    int32_t object;
+  };
+  std::vector<Captured> captured_;       // sorted by object: those of them looked at, and when
   Fixation fix_;
   float layerWeight_ = 0;
   float faceYaw_ = 0;                    // rad
@@ -199,6 +210,7 @@ class NavigationAgent final : public Agent {
   std::string stateText_;                // what `state` was last set to
   // Scratch (not state).
   std::vector<uint32_t> scratch_;
+  std::vector<int32_t> entered_;         // sorted: obstacles that came into the corridor this frame
   // The global planner over the static geometry, built when frame 0 is computed with
   // walking.planner on (derived from the scene, not state).
   std::shared_ptr<const GlobalPlanner> planner_;
