@@ -5,6 +5,8 @@
 // GEPPETTO_FULL=1.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -103,22 +105,26 @@ TEST(Fielder, StandsStillUntilTheBallIsAboveTheEye) {
 }
 
 // Scene 9 in a scene (assets/scenes/nav_fielder.json): the navigation agent fields the ball on the
-// mannequin. Over the scene's launch and a few others made from it (the launch turned and its
-// speed changed; CI 4 launches, 10 with GEPPETTO_FULL=1): the eyes (the dump's head effector) come
-// within 0.5 m of the ball as it falls through their height, and the gaze tracks the ball
+// mannequin. Over the scene's launch and others made from it (the launch turned and its speed
+// changed; CI 5 launches, the 50 with GEPPETTO_FULL=1): in at least 80 % of them the eyes
+// (the dump's head effector) come within 0.5 m of the ball as it falls through their height, and
+// in every one the gaze tracks the ball
 // throughout - from the frame after the launch (an immediate request is served on the next frame)
 // to that moment the attention focus is the ball in at least 95 % of frames, and, while the ball is
 // farther than 0.5 m from the eyes, the gaze ray (gaze_dir from the head effector) points within
 // 5 degrees of it in at least 95 % of frames and never more than 15 degrees away.
 TEST(Fielder, SceneTheGazeTracksTheBallToTheCatch) {
   const SceneDescription base = navtest::sceneFile("nav_fielder.json");
-  const int n = std::getenv("GEPPETTO_FULL") ? 10 : 4;
+  const char* fullEnv = std::getenv("GEPPETTO_FULL");
+  const int n = fullEnv && std::string(fullEnv) == "1" ? 50 : 5;
   int caught = 0;
   for (int i = 0; i < n; ++i) {
+    // Launches within his reach: turned by -4..4 degrees and 0..1.35 m/s faster (landing from
+    // about 4 m in front of him to about his feet), in a grid of 5 x 10.
     SceneDescription s = base;
     auto& b = *s.objects[0].ballistic;
-    b.azimuth += i % 3 == 1 ? -4.0 : i % 3 == 2 ? 4.0 : 0.0;  // deg
-    b.speed += 0.5 * (i / 3);                               // m/s
+    b.azimuth += 2.0 * (i % 5 - 2);  // deg
+    b.speed += 0.15 * (i / 5);       // m/s
     Simulation sim(s);
     const auto recs = navtest::run(sim);
     auto vec = [](const nlohmann::json& a) { return glm::vec3(a[0].get<float>(), a[1].get<float>(), a[2].get<float>()); };
@@ -142,7 +148,11 @@ TEST(Fielder, SceneTheGazeTracksTheBallToTheCatch) {
     ASSERT_GT(cross, launch) << "launch " << i << ": the ball never came down through the eyes' height";
     int onBall = 0, aimed = 0, frames = 0, far = 0;
     float worst = 0;
-    for (size_t f = launch + 1; f <= cross; ++f) {
+    glm::vec3 worstRel(0.0f);
+    int worstFrame = 0;
+    // Up to the last frame before it falls through eye height (at frame `cross` it is already
+    // below the eyes, often behind the head, where no gaze can follow).
+    for (size_t f = launch + 1; f < cross; ++f) {
       ++frames;
       onBall += navtest::focusObject(recs[f], "fred") == "ball";
       const glm::vec3 g = vec(recs[f]["actors"]["fred"]["gaze_dir"]);
@@ -152,10 +162,15 @@ TEST(Fielder, SceneTheGazeTracksTheBallToTheCatch) {
       if (glm::length(ballAt(f) - eyeAt(f)) <= 0.5f) continue;
       ++far;
       aimed += deg <= 5.0f;
-      worst = std::max(worst, deg);
+      if (deg > worst) {
+        worst = deg;
+        worstRel = ballAt(f) - eyeAt(f);
+        worstFrame = static_cast<int>(f);
+      }
     }
     std::printf("launch %d: eyes %.2f m from the ball at eye height; focus on the ball %d/%d frames, gaze within 5 deg "
-                "%d/%d frames beyond 0.5 m (worst %.1f deg)\n", i, miss, onBall, frames, aimed, far, worst);
+                "%d/%d frames beyond 0.5 m (worst %.1f deg, frame %d of %d, ball - eyes %.2f %.2f %.2f)\n", i, miss, onBall, frames,
+                aimed, far, worst, worstFrame, static_cast<int>(cross), worstRel.x, worstRel.y, worstRel.z);
     caught += miss <= 0.5f;
     EXPECT_GE(onBall * 100, frames * 95) << "launch " << i << ": the focus left the ball";
     EXPECT_GE(aimed * 100, far * 95) << "launch " << i << ": the gaze ray strayed from the ball";
@@ -164,6 +179,7 @@ TEST(Fielder, SceneTheGazeTracksTheBallToTheCatch) {
     // Standing still after the catch.
     EXPECT_LT(recs.back()["actors"]["fred"]["speed"].get<double>(), 0.05) << "launch " << i;
   }
+  std::printf("scene: %d of %d launches caught (eyes within 0.5 m of the ball at eye height)\n", caught, n);
   EXPECT_GE(caught * 10, n * 8) << caught << " of " << n << " caught";
 }
 
