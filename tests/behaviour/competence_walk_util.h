@@ -68,8 +68,8 @@ struct Stand {
 
 // Arrived where it stood relative to the can in the original motion (within 5 cm, the can's bearing
 // within 5 degrees), standing still, then the competence ran and the palm met the can at the grasp
-// within 1 cm (as with a can moved within reach), and the can went with the hand to the mouth.
-inline Stand expectStoodAndDrank(const WalkRun& r, int start) {
+// within `palm` (1 cm: as with a can moved within reach), and the can went with the hand to the mouth.
+inline Stand expectStoodAndDrank(const WalkRun& r, int start, float palm = 0.01f) {
   Stand out;
   const glm::vec2 seen = canSeenFrom(r, start);
   const glm::vec3 at = r.floor[static_cast<size_t>(start)];
@@ -89,7 +89,7 @@ inline Stand expectStoodAndDrank(const WalkRun& r, int start) {
   for (const auto& e : g["events"]) contact |= e["type"] == "competence_contact" && e.value("object", "") == "can1";
   EXPECT_TRUE(contact) << "no competence_contact with can1 at frame " << grasp;
   out.palmToCan = glm::length(v3(g["actors"]["anna"]["effectors"]["left_hand"]) - canCentre(g));
-  EXPECT_LT(out.palmToCan, 0.01f) << "palm to can at the grasp";
+  EXPECT_LT(out.palmToCan, palm) << "palm to can at the grasp";
   // The can goes with the hand to the mouth (2.3 s).
   const int mouth = motionFrame(start, 2.3);
   EXPECT_LT(mouth, static_cast<int>(r.dump.size()));

@@ -498,6 +498,11 @@ void CompetenceAgent::begin(const FrameContext& ctx) {
   st_.period = -1;
   st_.placePos = *actor_.body().position.ptr();
   if (!keepRot) st_.placeRot = glm::normalize(*actor_.body().orientation.ptr());
+  // A contact given no argument is at its original place relative to where the actor stands to
+  // run the motion - after any walk, not where it stood when invoked.
+  const Invocation& inv = invocations_[static_cast<size_t>(st_.current)];
+  for (size_t i = 0; i < st_.contacts.size() && i < inv.args.size(); ++i)
+    if (inv.args[i].kind == Arg::Original) st_.contacts[i].world = toWorld(inv.prep->competence.contacts[i].position);
   if (actor_.state.followsKeys() || actor_.state.heldBy(index())) {
     actor_.state.hold(index());
     actor_.state.set("acting");
