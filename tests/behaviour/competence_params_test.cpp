@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "agents/competence/user_params.h"
+#include "agents/scene/document.h"
 #include "comms/error.h"
 #include "competence_test_util.h"
 
@@ -166,6 +167,26 @@ TEST(CompetenceParams, UnknownNamesAreAnErrorWhenTheSceneIsBuilt) {
   s.actors[1].competences[0].contacts.erase("friend");
   s.actors[1].competences[0].params["rest"]["face_forwards"] = 1;
   EXPECT_NE(buildError(s).find("actors[1].competences[0].params.rest.face_forwards:"), std::string::npos) << buildError(s);
+}
+
+// Opened from its file (as simulate, render and view open a scene), the error names the scene file,
+// then the JSON path in it and the competence file: all three a user needs to find the mistake.
+TEST(CompetenceParams, UnknownNameErrorNamesTheSceneFile) {
+  SceneDescription s = drinkScene();
+  invocation(s).params["drink"]["keep_head_stil"] = 1;
+  const std::string path = testing::TempDir() + "/competence_params_bad_name.json";
+  saveScene(s, path);
+  std::string e;
+  try {
+    Document::open(path);
+  } catch (const Error& err) {
+    e = err.what();
+  }
+  EXPECT_EQ(e.rfind(path + ": actors[0].competences[0].params.drink.keep_head_stil: the competence motions/competences/drink.json has no parameter 'keep_head_stil'", 0), 0u) << e;
+  // Without the bad name the same file opens.
+  invocation(s).params.clear();
+  saveScene(s, path);
+  EXPECT_NO_THROW(Document::open(path));
 }
 
 }  // namespace

@@ -71,11 +71,23 @@ void writeAtomically(const std::string& path, const std::string& text) {
   }
 }
 
+// The simulation of a scene; an error building it (an invocation's unknown parameter, a missing
+// motion) names the scene file first, as the scene loader's errors do. `path` empty: as thrown.
+std::unique_ptr<Simulation> buildSimulation(const SceneDescription& scene, const SimulationOptions& options, const std::string& path) {
+  try {
+    return std::make_unique<Simulation>(scene, options);
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    if (path.empty() || what.rfind(path + ":", 0) == 0) throw;
+    throw Error(path + ": " + what);
+  }
+}
+
 }  // namespace
 
 Document::Document(SceneDescription scene, std::string path, SimulationOptions options)
     : scene_(std::move(scene)), path_(std::move(path)), options_(std::move(options)) {
-  sim_ = std::make_unique<Simulation>(scene_, options_);
+  sim_ = buildSimulation(scene_, options_, path_);
 }
 
 Document::~Document() = default;
@@ -391,7 +403,7 @@ double Document::setCompetenceParam(const std::string& actorId, size_t invocatio
 }
 
 void Document::rebuild() {
-  auto sim = std::make_unique<Simulation>(scene_, options_);
+  auto sim = buildSimulation(scene_, options_, path_);
   sim_.swap(sim);
   ++generation_;
   auto replay = [&](const KeyChange& k) { write(commAt(k.path), k.frame, k.after); };
