@@ -253,6 +253,25 @@ TEST(WalkGenerator, DestinationsCanChangeWhileWalking) {
                         glm::vec2(4.0f, 12.0f)), 0.75f * g.cycle().stepLength());
 }
 
+// Arrival ends with a closing step: the trailing foot is brought up and the body stops on the
+// curve's end (the arriving step alone left it between the feet, 22-36 cm short in these three
+// walks), the planted foot still, the closing footfall where it was planned.
+// Straight on, after a gentle bend and after a sharp one.
+TEST(WalkGenerator, StopsWithTheBodyOnTheCurvesEnd) {
+  for (const glm::vec2 end : {glm::vec2(0.0f, 3.0f), glm::vec2(1.5f, 3.2f), glm::vec2(-2.0f, 1.0f)}) {
+    SCOPED_TRACE(std::to_string(end.x) + ", " + std::to_string(end.y));
+    WalkGenerator g(cycleOf(kWalks[0]));
+    g.start({});
+    g.addDestination(end);
+    const WalkRun r = walk(g, 8.0f);
+    ASSERT_FALSE(r.frames.back().walking);
+    EXPECT_LT(glm::length(g.body().p - end), 0.01f) << "body at (" << g.body().p.x << ", " << g.body().p.y << ")";
+    EXPECT_LT(maxStanceDrift(r), 0.02f);
+    ASSERT_FALSE(r.planned.empty());
+    EXPECT_LT(glm::length(r.planned.back() - glm::vec2(r.landedAt.back().x, r.landedAt.back().z)), 0.03f) << "the closing footfall";
+  }
+}
+
 // The state round-trips: a generator loaded from a snapshot continues exactly as the original.
 TEST(WalkGenerator, SavedStateContinuesIdentically) {
   auto cyc = cycleOf(kWalks[0]);
