@@ -16,6 +16,9 @@ option(GEPPETTO_FUZZ "Build libFuzzer targets (needs clang and GEPPETTO_SANITIZE
 option(GEPPETTO_GUI "Build the GLFW/ImGui viewer and the OSMesa renderer" ON)
 if(GEPPETTO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Checks too slow for the optimised build (which keeps its ordinary asserts), run by the whole
+  # suite in this one (src/world/world.h: perception's centres equal the objects' own).
+  add_compile_definitions(GEPPETTO_EXPENSIVE_CHECKS)
   add_link_options(-fsanitize=address,undefined)
   if(GEPPETTO_FUZZ)
     add_compile_options(-fsanitize=fuzzer-no-link)

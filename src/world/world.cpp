@@ -88,6 +88,18 @@ class BallisticMotion final : public Agent {
   Launch l_;
 };
 
+// Starts a new frame for World::perceivedCentre (its values are computed afresh on first read).
+// Added after every other World-phase agent, so it runs last in the phase.
+class PerceivedCentres final : public Agent {
+ public:
+  explicit PerceivedCentres(World& w) : Agent("world.perceived"), w_(w) {}
+  Phase phase() const override { return Phase::World; }
+  void advanceFrame(const FrameContext&) override { ++w_.perceivedEpoch_; }
+
+ private:
+  World& w_;
+};
+
 // The velocity of objects moved by agents (held by a hand, say), by difference over the frame.
 class VelocityRecord final : public Agent {
  public:
@@ -122,6 +134,8 @@ PhysicalObject& World::addObject(const std::string& id, MeshPtr mesh, const Obje
   if (flags.occluding) occluding_.push_back(o);
   filed_.push_back(glm::vec3(NAN));
   frameStart_.push_back(glm::vec3(0));
+  perceived_.push_back(glm::vec3(NAN));
+  perceivedStamp_.push_back(0);
   return *o;
 }
 
@@ -137,6 +151,7 @@ void World::addAgents() {
   timeline_.add<WorldUpdate>(*this);
   for (auto& [o, l] : launches_) timeline_.add<BallisticMotion>(*o, l);
   timeline_.add<VelocityRecord>(*this);
+  timeline_.add<PerceivedCentres>(*this);
 }
 
 PhysicalObject* World::find(std::string_view id) const {

@@ -8,6 +8,7 @@
 //                                follow their keys from the keys' rate of change
 //   BallisticMotion (Phase::World)  flies launched objects (projectile motion, optional drag)
 //   VelocityRecord (Phase::Record)  velocity of objects agents moved this frame, by difference
+#include <cassert>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -54,6 +55,23 @@ class World {
   const std::vector<PhysicalObject*>& avoid() const { return avoid_; }
   const std::vector<PhysicalObject*>& occluding() const { return occluding_; }
 
+  // An object's bounding-box centre as perception sees it in the frame being computed: the value at
+  // the end of the World phase, after the world's own agents have moved their objects, which stays
+  // exact through the Perception and Attention phases, since nothing moves an object before the
+  // Behaviour phase (the sanitizer build checks it). Computed on the first read in a frame and kept
+  // in one dense array: in a crowd, where every actor's peripheral vision reads the same few hundred
+  // objects, reading three comms per object per reader was most of perception's time.
+  glm::vec3 perceivedCentre(uint32_t index) const {
+    if (perceivedStamp_[index] != perceivedEpoch_) {
+      perceived_[index] = objects_[index]->centre();
+      perceivedStamp_[index] = perceivedEpoch_;
+    }
+#ifdef GEPPETTO_EXPENSIVE_CHECKS
+    assert(perceived_[index] == objects_[index]->centre() && "perceivedCentre read outside Perception/Attention");
+#endif
+    return perceived_[index];
+  }
+
   // Neighbourhood queries (ground plane) at the current frame's positions.
   const SpatialGrid& grid() const { return grid_; }
   void refreshIndex();  // files every object whose position changed (called by WorldUpdate)
@@ -72,6 +90,7 @@ class World {
  private:
   friend class WorldUpdate;
   friend class VelocityRecord;
+  friend class PerceivedCentres;
   Timeline& timeline_;
   CommBundle& bundle_;
   std::vector<std::unique_ptr<PhysicalObject>> objects_;
@@ -81,6 +100,10 @@ class World {
   SpatialGrid grid_;
   std::vector<glm::vec3> filed_;       // position each object was last filed at
   std::vector<glm::vec3> frameStart_;  // positions at the start of this frame (agent-driven objects)
+  // perceivedCentre's values, and the frame (an epoch counted by the World phase) each is for.
+  mutable std::vector<glm::vec3> perceived_;
+  mutable std::vector<uint64_t> perceivedStamp_;
+  uint64_t perceivedEpoch_ = 1;
   bool agentsAdded_ = false;
 };
 

@@ -2,6 +2,7 @@
 // maximum looks and purge requests are honoured.
 #include <gtest/gtest.h>
 
+#include "agents/attention/monitor_list.h"
 #include "attention_test_util.h"
 
 namespace gp {
@@ -69,6 +70,43 @@ TEST(AttentionMonitor, MaximumLooksAndPurgeAreHonoured) {
   EXPECT_EQ(aLooks, 3);
   EXPECT_GE(bBefore, 3);
   EXPECT_EQ(bAfter, 0);
+}
+
+TEST(AttentionMonitor, ASecondRequestForTheSameTargetRenewsTheFirst) {
+  // "a" every 2 s, then from 10 s every 5 s. Renewed, it gets about 4 looks in the last 20 s; kept
+  // as a second copy beside the first, it would get those and the 2 s ones, about 14.
+  const int frames = 30 * 25;
+  Simulation sim(scene(threeBoxes(R"({"time": 0, "kind": "monitor", "object": "a", "interval": 2},
+     {"time": 10, "kind": "monitor", "object": "a", "interval": 5})", frames)));
+  Actor& anna = *sim.findActor("anna");
+  int before = 0, after = 0;
+  forEachLookStart(sim, anna, 0, frames, [&](int f) {
+    if (gazeValue<int>(anna, "look_source") != static_cast<int>(LookSource::Monitor)) return;
+    ++(f < 10 * 25 ? before : after);
+  });
+  EXPECT_NEAR(before, 5, 1);
+  EXPECT_NEAR(after, 4, 1);
+}
+
+TEST(AttentionMonitor, TheListKeepsOneRequestPerRequesterAndTarget) {
+  MonitorList m;
+  AttentionRequest r;
+  r.kind = AttentionRequest::Monitor;
+  r.target = AttentionRequest::Object;
+  r.requester = 7;
+  r.object = 3;
+  r.interval = 2;
+  m.add(r, 0);
+  r.interval = 4;
+  m.add(r, 1);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m.entries()[0].request.interval, 4);
+  r.requester = 8;  // another agent's request for the same object is its own
+  m.add(r, 1);
+  r.requester = 7;
+  r.object = 4;  // and so is the first agent's for another object
+  m.add(r, 1);
+  EXPECT_EQ(m.size(), 3u);
 }
 
 }  // namespace

@@ -408,7 +408,7 @@ bool AttentionManager::searchPeriphery(const Params& p, const FrameContext& ctx)
     if (i == actor_.body().index()) continue;
     if (std::find(searched_.begin(), searched_.end(), static_cast<int32_t>(i)) != searched_.end()) continue;
     const PhysicalObject& o = world_.object(i);
-    if (!vision::inPeripheralVision(eye, dir, o.centre())) continue;
+    if (!vision::inPeripheralVision(eye, dir, world_.perceivedCentre(i))) continue;
     const auto v = actor_.seenFeature(o, feature);
     if (!v || !rng_.chance(*v)) continue;
     AttentionRequest r;
@@ -611,11 +611,11 @@ void AttentionManager::advanceFrame(const FrameContext& ctx) {
   const double now = ctx.time;
   // Objects that passed behind the actor leave the aware list; monitor requests whose target is
   // nearer than their minimum distance in front go.
-  std::erase_if(aware_, [&](int32_t i) { return forwardDistance(world_.object(static_cast<uint32_t>(i)).centre()) < 0; });
+  std::erase_if(aware_, [&](int32_t i) { return forwardDistance(world_.perceivedCentre(static_cast<uint32_t>(i))) < 0; });
   for (size_t i = monitors_.size(); i-- > 0;) {
     const AttentionRequest& r = monitors_.entries()[i].request;
     if (!r.hasMinDistance || r.target == AttentionRequest::Local) continue;
-    const glm::vec3 t = r.target == AttentionRequest::Object ? world_.object(static_cast<uint32_t>(r.object)).centre() : r.point;
+    const glm::vec3 t = r.target == AttentionRequest::Object ? world_.perceivedCentre(static_cast<uint32_t>(r.object)) : r.point;
     if (forwardDistance(t) < r.minDistance) {
       notify(r, RequestStatus::Removed, EventReason::TooNear, r.object);
       monitors_.remove(i);

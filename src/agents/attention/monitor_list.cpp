@@ -6,6 +6,16 @@ void MonitorList::add(const AttentionRequest& r, double now) {
   Entry e{r, 0, 0};
   if (e.request.nextLookTime < 0) e.request.nextLookTime = now;
   if (!(e.request.interval > 0)) e.request.interval = 1.0;
+  // The same agent asking again to monitor the same target (peripheral vision, each time the object
+  // comes back into the periphery) renews its request: two copies would only double the looks, and
+  // in a crowd each actor's list grew without end.
+  for (Entry& old : entries_) {
+    const AttentionRequest& o = old.request;
+    if (o.requester != r.requester || o.target != r.target) continue;
+    if (r.target == AttentionRequest::Object ? o.object != r.object : o.point != r.point) continue;
+    old = e;
+    return;
+  }
   entries_.push_back(e);
 }
 

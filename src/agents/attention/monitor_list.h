@@ -21,7 +21,8 @@ class MonitorList {
     bool operator==(const Entry&) const = default;
   };
 
-  // Adds a request (its nextLookTime < 0 means `now`).
+  // Adds a request (its nextLookTime < 0 means `now`). A request from the same requester for the
+  // same target replaces the earlier one in its place (its looks counted afresh).
   void add(const AttentionRequest& r, double now);
   // Removes the requester's entries; with a target (object, location or local), only those for
   // that target. Returns how many went.

@@ -40,7 +40,7 @@ void PeripheralVision::advanceFrame(const FrameContext&) {
   const uint32_t self = actor_.body().index();
   scratch_.clear();
   world_.inCone(eye, dir, vision::kPeripheryHalfAngleDeg, static_cast<float>(*radius_.ptr()), [&](const PhysicalObject& o) {
-    if (o.index() != self && vision::inPeripheralVision(eye, dir, o.centre())) scratch_.push_back(o.index());
+    if (o.index() != self && vision::inPeripheralVision(eye, dir, world_.perceivedCentre(o.index()))) scratch_.push_back(o.index());
   });
   std::sort(scratch_.begin(), scratch_.end());
   // Judge the objects that entered the periphery this frame, lowest TTC first.
