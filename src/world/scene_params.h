@@ -89,6 +89,7 @@ inline constexpr ParamSpec kWalkingParams[] = {
     {"max_speed", ParamKind::Number, "m/s", 0, 20, 0, {}, "highest walking or running speed; 0 for no limit"},
     {"attention_gating", ParamKind::Flag, "", 0, 1, 1, {}, "only attended objects are tested for collisions; false tests every object every frame"},
     {"planner", ParamKind::Flag, "", 0, 1, 0, {}, "use the global path planner (Recast/Detour) for intermediate destinations"},
+    {"body_radius", ParamKind::Number, "m", 0.05, 2, 0.2, {}, "radius of the actor's body for its own collision avoidance (path corridor, miss distances, detours)"},
 };
 
 inline constexpr std::span<const ParamSpec> attentionParams() { return kAttentionParams; }

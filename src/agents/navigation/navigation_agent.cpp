@@ -183,7 +183,8 @@ NavigationAgent::Params NavigationAgent::params() const {
   static const size_t iSpeed = at("speed_modifier"), iSafe = at("safe_ttc"), iStop = at("stop_ttc"),
                       iImminent = at("imminent_ttc"), iUpMod = at("speed_up_modifier"), iUpExt = at("speed_up_extent"),
                       iClear = at("walk_around_clearance"), iAngle = at("collision_angle_tolerance"),
-                      iRight = at("right_bias"), iMax = at("max_speed"), iGating = at("attention_gating");
+                      iRight = at("right_bias"), iMax = at("max_speed"), iGating = at("attention_gating"),
+                      iRadius = at("body_radius");
   auto get = [&](size_t i) { return i < std::size(kWalkingParams) ? num(walkingParams_[i]) : 0.0; };
   Params p;
   p.speedModifier = get(iSpeed);
@@ -197,6 +198,8 @@ NavigationAgent::Params NavigationAgent::params() const {
   p.rightBias = get(iRight);
   p.maxSpeed = get(iMax);
   p.gating = get(iGating) != 0;
+  // The actor's own body radius (walking.body_radius; a table without it: the shared default).
+  p.bodyRadius = iRadius < std::size(kWalkingParams) ? static_cast<float>(get(iRadius)) : kBodyRadius;
   p.immediateTtc = *immediateTtc_->ptr();
   p.monitorProbability = *monitorProbability_->ptr();
   p.radius = *radius_->ptr();
@@ -416,7 +419,7 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
       const glm::vec2 r = fp.centre - b.p;
       const float along = glm::dot(r, fwd) - fp.halfWidthAlong(fwd);
       if (along <= 0 || along > reach) return;
-      if (std::fabs(glm::dot(r, left)) > fp.halfWidthAlong(left) + kBodyRadius + kCorridorMargin) return;
+      if (std::fabs(glm::dot(r, left)) > fp.halfWidthAlong(left) + p.bodyRadius + kCorridorMargin) return;
       if (!vision::inPeripheralVision(eye, gaze, o.centre())) return;
       now.push_back(id);
       const bool seenBefore = std::binary_search(inPath_.begin(), inPath_.end(), id);
@@ -511,7 +514,7 @@ void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx)
       const float dist = glm::length(fp.centre - walker_.body().p);
       if (dist > kPathLookahead || glm::dot(fp.centre - walker_.body().p, fwd) <= 0) return;
       const float c = pathClearance(walker_, fp, std::min(kPathLookahead, dist + 2.0f));
-      if (c < 0 || c > kBodyRadius + room) return;
+      if (c < 0 || c > p.bodyRadius + room) return;
       passOn(static_cast<int32_t>(o.index()), dist / std::max(speed, 0.1f), false, p, ctx);
       return;
     }
@@ -520,7 +523,7 @@ void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx)
     const Footprint fp = objectFootprint(o);
     const Sweep a = sweep(fp, xz(eye), xz(ov) - xz(vel), kHorizon);
     const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(o, p.clearance));
-    if (a.distance > kBodyRadius + room) return;
+    if (a.distance > p.bodyRadius + room) return;
     passOn(static_cast<int32_t>(o.index()), std::max(ttc, 0.0f), false, p, ctx);
   };
 
@@ -576,12 +579,12 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
     // The sweep can only come within reach if the footprint's circumcircle does: skip it when the
     // nearest approach of the centre, less that circle's radius, is clearly (1 mm) beyond reach.
     const float horizon = static_cast<float>(p.imminentTtc);
-    const float reach = kBodyRadius + kMissMargin;
+    const float reach = p.bodyRadius + kMissMargin;
     const float vv = glm::dot(v, v);
     const float tc = vv > 0 ? std::clamp(glm::dot(-r, v) / vv, std::min(horizon, 0.0f), std::max(horizon, 0.0f)) : 0.0f;
     if (glm::length(r + v * tc) - glm::length(fp.halfSize) > reach + 1e-3f) return;
     const Sweep a = sweep(fp, b.p, v, horizon);
-    if (a.time <= 0 || a.distance > kBodyRadius + kMissMargin) return;
+    if (a.time <= 0 || a.distance > p.bodyRadius + kMissMargin) return;
     (void)left;
     event(EventType::ImminentInPath, static_cast<int32_t>(o.index()), a.time);
     passOn(static_cast<int32_t>(o.index()), a.time, true, p, ctx);
@@ -629,7 +632,7 @@ void NavigationAgent::passOn(int32_t object, float ttc, bool imminent, const Par
     const Footprint fp = objectFootprint(obj);
     const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(obj, p.clearance));
     const float ahead = std::min(kPathLookahead, glm::length(fp.centre - walker_.body().p) + 2.0f);
-    if (pathClearance(walker_, fp, ahead) > kBodyRadius + room) return;
+    if (pathClearance(walker_, fp, ahead) > p.bodyRadius + room) return;
   }
   if (t && !imminent && static_cast<float>(ctx.time) - t->reported > kReportAgain) {
     event(EventType::CollisionPredicted, object, ttc);  // confirmed again by a later fixation
@@ -685,7 +688,7 @@ void NavigationAgent::walkAround(Threat& t, const Params& p) {
     RandomStream rng = random("side");
     t.side = chooseSide(fwd, fp.centre - b.p, ov, static_cast<float>(p.rightBias), rng.uniform());
   }
-  const Detour d = detourPoints(b.p, fwd, fp, t.side, kBodyRadius, clearanceFor(o, p.clearance));
+  const Detour d = detourPoints(b.p, fwd, fp, t.side, p.bodyRadius, clearanceFor(o, p.clearance));
   // The new points replace this obstacle's old ones, ahead of the rest of the route.
   std::vector<glm::vec2> pts;
   std::vector<int32_t> own;
@@ -810,17 +813,17 @@ void NavigationAgent::decide(Threat& t, const Params& p, const FrameContext&) {
   }
 }
 
-bool NavigationAgent::passed(const Threat& t, const Params&) const {
+bool NavigationAgent::passed(const Threat& t, const Params& p) const {
   const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
   const PlanarFrame b = walker_.body();
   const glm::vec2 fwd = heading(), left = leftOf(fwd);
   const Footprint fp = objectFootprint(o);
   const glm::vec2 r = fp.centre - b.p;
   const float along = glm::dot(r, fwd);
-  if (along + fp.halfWidthAlong(fwd) < -kBodyRadius) return true;  // behind the actor
+  if (along + fp.halfWidthAlong(fwd) < -p.bodyRadius) return true;  // behind the actor
   const glm::vec2 v = xz(seenVelocity(o)) - fwd * walkSpeed();
   const bool receding = glm::dot(r, v) > 0;
-  const bool clearOfPath = std::fabs(glm::dot(r, left)) > fp.halfWidthAlong(left) + kBodyRadius + kCorridorMargin;
+  const bool clearOfPath = std::fabs(glm::dot(r, left)) > fp.halfWidthAlong(left) + p.bodyRadius + kCorridorMargin;
   if (t.kind == 1 && receding && clearOfPath) return true;  // crossed the path, or its TTC is negative
   if (glm::length(r) > 20.0f && receding) return true;
   return false;
@@ -842,14 +845,14 @@ void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
     const Footprint fp = objectFootprint(o);
     const glm::vec2 r = fp.centre - walker_.body().p;
     const glm::vec2 v = xz(seenVelocity(o)) - heading() * walkSpeed();
-    const float dist = std::max(0.0f, glm::length(r) - fp.halfWidthAlong(glm::length(r) > 1e-4f ? r / glm::length(r) : heading()) - kBodyRadius);
+    const float dist = std::max(0.0f, glm::length(r) - fp.halfWidthAlong(glm::length(r) > 1e-4f ? r / glm::length(r) : heading()) - p.bodyRadius);
     const float closing = glm::length(r) > 1e-4f ? -glm::dot(r, v) / glm::length(r) : 0.0f;
     t.ttc = closing > 1e-4f ? dist / closing : 1e30f;
     if (t.kind == 1 && t.action == 0) {
       // Carrying on until the stop threshold - while the two are still on a collision course.
       const Sweep a = sweep(fp, walker_.body().p, v, kHorizon);
       const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(o, p.clearance));
-      if (a.distance <= kBodyRadius + room) decide(t, p, ctx);
+      if (a.distance <= p.bodyRadius + room) decide(t, p, ctx);
     }
     ++i;
   }

@@ -112,6 +112,7 @@ class NavigationAgent final : public Agent {
   struct Params {
     double speedModifier, safeTtc, stopTtc, imminentTtc, speedUpModifier, speedUpExtent, clearance, angleTol,
         rightBias, maxSpeed, immediateTtc, monitorProbability, radius;
+    float bodyRadius;  // m, walking.body_radius
     bool gating;
   };
   Params params() const;
