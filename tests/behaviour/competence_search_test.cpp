@@ -25,8 +25,8 @@ TEST(CompetenceSearch, CanHiddenBehindAWallIsSearchedForFoundWalkedToAndDrunkFro
   int seen = -1, found = -1;
   for (size_t f = 16; f < r.dump.size() && (seen < 0 || found < 0); ++f) {
     const json& a = r.dump[f]["actors"]["anna"];
-    if (seen < 0 && a["focus"].is_object() && a["focus"].value("object", "") == "can1") seen = static_cast<int>(f);
-    if (found < 0 && a["competence"].value("phase", "") != "searching") found = static_cast<int>(f);
+    if (seen < 0 && field(a, "focus").is_object() && field(a, "focus").value("object", "") == "can1") seen = static_cast<int>(f);
+    if (found < 0 && phaseOf(a) != "searching") found = static_cast<int>(f);
   }
   ASSERT_GT(seen, 15) << "never looked at the can";
   ASSERT_GE(found, seen) << "found before it was seen";
@@ -65,7 +65,7 @@ TEST(CompetenceSearch, CanHiddenBehindAWallIsSearchedForFoundWalkedToAndDrunkFro
   const int start = test::eventFrame(r.dump, "competence_start", "anna");
   ASSERT_GT(start, found);
   int walking = 0;
-  for (int f = found; f < start; ++f) walking += r.dump[static_cast<size_t>(f)]["actors"]["anna"]["competence"].value("phase", "") == "walking";
+  for (int f = found; f < start; ++f) walking += phaseOf(r.dump[static_cast<size_t>(f)]["actors"]["anna"]) == "walking";
   EXPECT_GT(walking, 15);
   // The palm within 5 cm, not 1: she arrives with her shoulders turned 22.5 degrees after the head
   // (a look aside as she stopped), and keep_shoulders_still holds that twist while the competence
@@ -78,10 +78,10 @@ TEST(CompetenceSearch, CanHiddenBehindAWallIsSearchedForFoundWalkedToAndDrunkFro
   for (size_t f = static_cast<size_t>(start); f < r.dump.size(); ++f) {
     const json& a = r.dump[f]["actors"]["anna"];
     const std::string src = a.value("look_source", "");
-    if (!a["competence"].is_object() || a["competence"].value("phase", "") != "running" || (src != "immediate" && src != "monitor") || !a["focus"].is_object() ||
-        !a["focus"].contains("location"))
+    if (phaseOf(a) != "running" || (src != "immediate" && src != "monitor") || !field(a, "focus").is_object() ||
+        !field(a, "focus").contains("location"))
       continue;
-    const glm::vec3 d = v3(a["focus"]["location"]) - r.floor[f];
+    const glm::vec3 d = v3(field(a, "focus")["location"]) - r.floor[f];
     const float y = glm::radians(r.yaw[f]);
     const glm::vec2 local(d.x * std::cos(y) - d.z * std::sin(y), d.x * std::sin(y) + d.z * std::cos(y));
     EXPECT_LT(glm::length(local - glm::vec2(-0.6f, 1.5f)), 0.05f) << "frame " << f;

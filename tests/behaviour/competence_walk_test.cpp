@@ -37,7 +37,7 @@ TEST(CompetenceWalk, FarCanIsWalkedToThenDrunkFromWhereverSheStarts) {
     int walking = 0;
     for (int f = 15; f < start; ++f) {
       const json& a = r.dump[static_cast<size_t>(f)]["actors"]["anna"];
-      walking += a["competence"].value("phase", "") == "walking" && a["state"] == "walking";
+      walking += phaseOf(a) == "walking" && a["state"] == "walking";
     }
     EXPECT_GT(walking, 30) << "frames walked";
     EXPECT_GT(glm::length(r.floor[static_cast<size_t>(start)] - r.floor[0]), 2.0f);

@@ -46,6 +46,17 @@ inline WalkRun run(const char* file, const char* actor, std::optional<glm::vec3>
 }
 
 inline glm::vec3 v3(const json& j) { return test::v3(j); }
+// o[key], or null when the dump leaves the key out (the const operator[] must not be used on a
+// missing key: an assertion, or undefined behaviour with NDEBUG).
+inline const json& field(const json& o, const char* key) {
+  static const json none;
+  return o.is_object() && o.contains(key) ? o[key] : none;
+}
+// The phase of the actor's competence, "" when it has none running.
+inline std::string phaseOf(const json& actor) {
+  const json& c = field(actor, "competence");
+  return c.is_object() ? c.value("phase", "") : "";
+}
 inline glm::vec3 canCentre(const json& rec) {
   const json& c = rec["objects"]["can1"];
   return v3(c["position"]) + test::q4(c["orientation"]) * glm::vec3(0, kCanHalfHeight, 0);
@@ -79,7 +90,7 @@ inline Stand expectStoodAndDrank(const WalkRun& r, int start, float palm = 0.01f
                                    << ", " << at.z << ") facing " << r.yaw[static_cast<size_t>(start)] << " deg";
   EXPECT_LT(out.bearingError, 5.0f);
   const json& a = r.dump[static_cast<size_t>(start)]["actors"]["anna"];
-  EXPECT_EQ(a["competence"]["phase"], "running");
+  EXPECT_EQ(phaseOf(a), "running");
   EXPECT_EQ(a["speed"].get<double>(), 0.0) << "standing when it starts";
   const int grasp = motionFrame(start, 1.3);
   EXPECT_LT(grasp, static_cast<int>(r.dump.size()));
