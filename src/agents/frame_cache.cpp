@@ -3,6 +3,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace gp {
 namespace {
@@ -258,9 +261,20 @@ void FrameCache::enforce(int shownFrame) {
     }
     const int lo = *evictable_.begin(), hi = *evictable_.rbegin();
     const int victim = std::abs(lo - shownFrame) >= std::abs(hi - shownFrame) ? lo : hi;
+    const size_t before = bytes_;
     drop(victim);
     ++evictions_;
+    freedSinceTrim_ += before - bytes_;
   }
+#if defined(__GLIBC__)
+  // Evicted frames leave holes of every size in the heap, which the allocator keeps: the process
+  // held 1.6-2x the budget in the 1,000-actor crowd. Handing the free pages back, once per budget's
+  // eighth evicted, keeps what the machine pays near what the cache holds.
+  if (freedSinceTrim_ > budget_ / 8) {
+    malloc_trim(0);
+    freedSinceTrim_ = 0;
+  }
+#endif
 }
 
 }  // namespace gp

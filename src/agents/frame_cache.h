@@ -72,6 +72,7 @@ class FrameCache {
   std::set<int> evictable_;  // cached frames that are not checkpoints
   std::vector<uint8_t> code_;  // a delta being coded, reused (copied out at its exact size)
   size_t bytes_ = 0, rawBytes_ = 0, budget_ = 0, evictions_ = 0, deltas_ = 0;
+  size_t freedSinceTrim_ = 0;  // bytes evicted since the free pages were last handed back
   int interval_ = 16;
 };
 
