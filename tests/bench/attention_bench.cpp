@@ -7,6 +7,8 @@
 // to compare on a loaded machine).
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_clock.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -21,12 +23,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// This thread's CPU time (s): wall time on a shared machine also counts other processes' turns.
-double threadCpu() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using bench::threadCpu;
 
 struct Probe final : public Agent {
   Probe(std::string n, Phase p, Clock::time_point* mark, double* cpu) : Agent(std::move(n)), phase_(p), mark_(mark), cpu_(cpu) {}

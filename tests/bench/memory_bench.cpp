@@ -8,6 +8,8 @@
 // The process's resident memory is reported too: the budget bounds the cache, and the allocator's
 // overhead on top of it is what the machine actually pays.
 #include <benchmark/benchmark.h>
+
+#include "bench/bench_clock.h"
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -25,12 +27,6 @@ namespace {
 bool smoke() {
   const char* s = std::getenv("GEPPETTO_BENCH_SMOKE");
   return s && *s && std::string(s) != "0";
-}
-
-double cpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 // Resident memory now, in MB (from /proc/self/statm), and the peak so far (getrusage).
@@ -83,13 +79,13 @@ void BM_LongCrowdUnderBudget(benchmark::State& state) {
     }
     state.ResumeTiming();
     Timeline& tl = sim.timeline();
-    const double rssBefore = rssMB(), cpu0 = cpuSeconds();
+    const double rssBefore = rssMB(), cpu0 = bench::processCpu();
     size_t peak = 0;
     for (int f = 0; f < frames; f += 250) {  // in slices, as the GUI computes, sampling the peak
       while (!tl.stepTowards(std::min(frames - 1, f + 249), 250)) peak = std::max(peak, tl.cache().bytes());
       peak = std::max(peak, tl.cache().bytes());
     }
-    const double computeCpu = cpuSeconds() - cpu0, rssAfterCompute = rssMB();
+    const double computeCpu = bench::processCpu() - cpu0, rssAfterCompute = rssMB();
     const auto t0 = std::chrono::steady_clock::now();
     int evictedVisits = 0;
     for (int f = 1; f < frames; f += frames / 20 + 1)

@@ -10,6 +10,8 @@
 // GEPPETTO_BENCH_SMOKE=1 runs only the small sizes for a few frames.
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_clock.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -23,13 +25,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// This thread's CPU time (s): on a shared machine, wall time also counts the time other processes
-// had the core, so the *_cpu counters are the ones to compare across runs.
-double threadCpu() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using bench::threadCpu;
 
 struct Mark {
   Clock::time_point wall;
