@@ -482,6 +482,9 @@ Competence parseCompetenceText(std::string_view t, const std::string& file) {
     std::string why = e.what();
     if (auto k = why.find("syntax error"); k != std::string::npos) why = why.substr(k);
     throw Error(file + ": line " + std::to_string(line) + ", column " + std::to_string(col) + ": " + why);
+  } catch (const json::exception& e) {
+    // Not a syntax error but a value the parser cannot hold (a number beyond double's range).
+    throw Error(file + ": not valid JSON (" + e.what() + ")");
   }
   return parseCompetence(doc, file);
 }
