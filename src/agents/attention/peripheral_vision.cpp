@@ -33,6 +33,14 @@ bool PeripheralVision::relevant(const PhysicalObject& o) const {
   return false;
 }
 
+namespace {
+// TTC of a relevant object with no positive time to contact (moving away, parallel, or still while
+// the actor is still). Such an object is noticed (aware) but not monitored: a monitor request exists
+// to re-check a possible collision, and without one each walker in a crowd kept re-looking at every
+// other walker in view for as long as it stayed in front.
+constexpr float kNoContact = 1e30f;
+}  // namespace
+
 void PeripheralVision::advanceFrame(const FrameContext&) {
   RandomStream rng = random("capture");
   const glm::vec3 eye = gazeSrc_.eye();
@@ -54,7 +62,7 @@ void PeripheralVision::advanceFrame(const FrameContext&) {
   for (uint32_t i : scratch_) {
     if (std::binary_search(inView_.begin(), inView_.end(), static_cast<int32_t>(i))) continue;
     const PhysicalObject& o = world_.object(i);
-    float ttc = 1e30f;
+    float ttc = kNoContact;
     if (relevant(o)) {
       const auto t = vision::timeToContact(bodyPos, bodyVel, *o.position.ptr(), *o.velocity.ptr());
       if (t.seconds && *t.seconds > 0) ttc = *t.seconds;
@@ -79,7 +87,7 @@ void PeripheralVision::advanceFrame(const FrameContext&) {
     if (e.ttc >= 0 && e.ttc < *immediateTtc_.ptr()) {
       r.kind = AttentionRequest::Immediate;
       r.glance = 1;
-    } else if (e.ttc >= 0 && rng.chance(*monitorProbability_.ptr())) {
+    } else if (e.ttc >= 0 && e.ttc < kNoContact && rng.chance(*monitorProbability_.ptr())) {
       r.kind = AttentionRequest::Monitor;
       r.interval = cfg_.monitorInterval;
     } else {
