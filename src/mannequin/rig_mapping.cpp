@@ -47,7 +47,9 @@ RigMapping RigMapping::load(const std::string& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error for bad syntax, out_of_range for a number beyond double's range: both are the
+    // file's fault, so both get the file's name.
     throw Error(path + ": not valid JSON (" + e.what() + ")");
   }
   return fromJson(j, path);

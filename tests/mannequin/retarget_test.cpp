@@ -4,6 +4,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -39,6 +42,28 @@ TEST(RigMapping, BadMappingsAreRefusedWithTheirPath) {
   EXPECT_NE(err(R"({"roles":{}})").find("x.json: name"), std::string::npos);
   EXPECT_NE(err(R"({"name":"a","roles":{"pelvis":3}})").find("roles.pelvis"), std::string::npos);
   EXPECT_NE(err(R"({"name":"a","roles":{},"extra":1})").find("extra: unknown key"), std::string::npos);
+}
+
+// The loader itself, on files: bad syntax and a number too large for a double (which the JSON
+// parser reports as out_of_range, not parse_error) both name the file.
+TEST(RigMapping, BadFilesAreRefusedWithTheirPath) {
+  const fs::path dir = fs::temp_directory_path() / ("gp_rig_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto err = [&](const char* name, const char* text) {
+    const fs::path p = dir / name;
+    std::ofstream(p) << text;
+    try {
+      RigMapping::load(p.string());
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string syntax = err("syntax.json", R"({"name":"a",)");
+  EXPECT_NE(syntax.find("syntax.json: not valid JSON"), std::string::npos) << syntax;
+  const std::string huge = err("huge.json", R"({"name":"a","roles":{},"scale":1e999})");
+  EXPECT_NE(huge.find("huge.json: not valid JSON"), std::string::npos) << huge;
+  fs::remove_all(dir);
 }
 
 TEST(Retarget, EverySharedCaptureIsDetectedAndPlaysOnTheMannequin) {
