@@ -66,12 +66,21 @@ TEST(BackgroundCompute, TheHookSeesTheLookedAtFrameOnceComputedAndRequestedFrame
   std::vector<std::pair<int, int>> seen;  // (frame asked, frame the timeline shows)
   BackgroundCompute bg(d, [&](int f) { seen.emplace_back(f, d.sim().timeline().frame()); });
   bg.lookAt(40);
-  ASSERT_TRUE(waitUntil([&] { return bg.hookCalls() >= 1; }));
+  // The worker starts in the constructor looking at frame 0, so on a loaded machine it may show
+  // (and hook) frame 0 before lookAt(40) arrives; what matters is that 40 is hooked, showing 40.
+  auto hooked = [&](int f) {
+    for (const auto& s : seen)
+      if (s.first == f) return true;
+    return false;
+  };
+  ASSERT_TRUE(waitUntil([&] {
+    auto l = bg.lock();
+    return hooked(40);
+  }));
   {
     auto l = bg.lock();
-    ASSERT_FALSE(seen.empty());
-    EXPECT_EQ(seen.front().first, 40);
-    EXPECT_EQ(seen.front().second, 40) << "the hook runs with the timeline showing its frame";
+    for (const auto& s : seen)
+      if (s.first == 40) EXPECT_EQ(s.second, 40) << "the hook runs with the timeline showing its frame";
   }
   ASSERT_TRUE(waitUntil([&] { return bg.framesReady() == 120; }));
   bg.request(7);
