@@ -155,6 +155,8 @@ NavigationAgent::NavigationAgent(Actor& actor, World& world, EventLog& log, cons
                                                                      {"object index the actor has stopped for, or -1"})),
       speedingForComm_(actor.bundle().child("walk").addContinuous<int>("speeding_for", -1,
                                                                       {"object index the actor speeds up to pass in front of, or -1"})),
+      steppingOverComm_(actor.bundle().child("walk").addContinuous<int>(
+          "stepping_over", -1, {"object index the actor is stepping over (planned to done), or -1"})),
       destinationComm_(actor.bundle().child("walk").addContinuous<glm::vec3>("destination", desc.position,
                                                                             {"the next point the actor walks to, world [m]"})),
       layer_(actor.bundle().child("motion").addContinuous<PoseLayer>("walk", PoseLayer{}, {"the walk generator's pose layer"})),
@@ -1107,6 +1109,7 @@ void NavigationAgent::publish(const WalkFrame& f, const FrameContext&) {
   plantedComm_.set(walker_.planted());
   stoppedForComm_.set(stoppedFor_);
   speedingForComm_.set(speedingFor_);
+  steppingOverComm_.set(steppingOver_);
   const auto& d = walker_.destinations();
   destinationComm_.set(d.empty() ? *actor_.body().position.ptr() : glm::vec3(d.front().x, groundY_, d.front().y));
 }

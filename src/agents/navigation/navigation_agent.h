@@ -42,8 +42,10 @@
 // intermediate destinations between the route's points.
 //
 // Comms (bundle actors.<id>.walk): `request` transient WalkRequest (walk_request.h); `walking`,
-// `arrived` bool; `planted` int (0 left, 1 right); `stopped_for`, `speeding_for` int (object
-// index or -1); `destination` vec3 (the next point it walks to; its position when none).
+// `arrived` bool; `planted` int (0 left, 1 right); `stopped_for`, `speeding_for`, `stepping_over`
+// int (object index or -1; stepping_over from the planning of a step over to its end, so the bump
+// detector judges that object by the feet rather than the body cylinder); `destination` vec3 (the
+// next point it walks to; its position when none).
 // actors.<id>.motion.walk: the PoseLayer (pose_layer.h), weight 1 while it drives the body.
 // While active (from its first destination on) it holds the body object's position and
 // orientation (the floor point under the pelvis and the heading) and the actor's `state`
@@ -173,6 +175,7 @@ class NavigationAgent final : public Agent {
   Comm<int>& plantedComm_;
   Comm<int>& stoppedForComm_;
   Comm<int>& speedingForComm_;
+  Comm<int>& steppingOverComm_;
   Comm<glm::vec3>& destinationComm_;
   Comm<PoseLayer>& layer_;
   std::vector<const CommBase*> walkingParams_;
