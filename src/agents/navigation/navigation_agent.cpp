@@ -803,7 +803,7 @@ void NavigationAgent::decide(Threat& t, const Params& p, const FrameContext&) {
     return;
   }
   if (t.action == 2 || t.action == 3) return;  // committed
-  if (t.ttc > p.safeTtc) {
+  if (t.ttc > p.safeTtc && canPassInFront(o, p)) {
     t.action = 2;
     speedingFor_ = t.object;
     if (!(t.announced & 2)) {
@@ -813,6 +813,36 @@ void NavigationAgent::decide(Threat& t, const Params& p, const FrameContext&) {
   } else if (t.ttc < p.stopTtc || t.imminent) {
     stopFor(t);
   }
+}
+
+// Whether speeding up gets the actor across a side-on obstacle's path before its front reaches
+// the actor's: the time to contact of 6.3.1 is measured to the obstacle's nearest edge along the
+// line of sight, which for a long obstacle (a car, 4 m) crossing at a right angle is well after
+// its front reaches the crossing - a TTC just over safe_ttc had the actor step into the car's
+// path as it arrived. Its own crossing is timed at the sped-up speed, starting a step from now
+// (the transforms take effect from the next step). Motion along the heading, or crossing behind
+// or away: no objection here (the thresholds decide, as before).
+bool NavigationAgent::canPassInFront(const PhysicalObject& o, const Params& p) const {
+  const glm::vec2 u = xz(seenVelocity(o));
+  const float speed = glm::length(u);
+  if (speed < kStillSpeed) return true;
+  const glm::vec2 f = heading(), uh = u / speed;
+  const float cross = f.x * uh.y - f.y * uh.x;  // sine of the crossing angle
+  const float sinA = std::fabs(cross);
+  if (sinA < 0.2f) return true;
+  // Where the two lines meet: P + s f = C + tau u.
+  const Footprint fp = objectFootprint(o);
+  const glm::vec2 d = fp.centre - walker_.body().p;
+  const float s = (d.x * uh.y - d.y * uh.x) / cross;  // along the heading (m)
+  const float tau = (d.x * f.y - d.y * f.x) / cross / speed;  // for the obstacle's centre (s)
+  if (s < 0 || tau < 0) return true;
+  const float halfLong = fp.halfWidthAlong(uh), halfWide = fp.halfWidthAlong(leftOf(uh));
+  const float frontArrives = tau - (halfLong + p.bodyRadius / sinA) / speed;
+  const float fast = cycle_->speed() * static_cast<float>(p.speedModifier * p.speedUpModifier * p.speedUpExtent);
+  const float v = p.maxSpeed > 0 ? std::min(fast, static_cast<float>(p.maxSpeed)) : fast;
+  if (v < 1e-3f) return false;
+  const float across = (s + halfWide / sinA + p.bodyRadius) / v + cycle_->period() * 0.5f;
+  return across < frontArrives;
 }
 
 bool NavigationAgent::passed(const Threat& t, const Params& p) const {

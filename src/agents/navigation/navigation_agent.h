@@ -23,7 +23,8 @@
 //    actor meets it, on the side obstacle_avoidance.h chooses (ties random with walking.right_bias,
 //    from this agent's keyed stream "side"). A frontal MOVING obstacle too close to get round
 //    (meeting within one step) makes the actor stop until it has passed (`stop_for`);
-//  * side-on collisions: TTC above walking.safe_ttc: speed modifier and transform extent raised
+//  * side-on collisions: TTC above walking.safe_ttc, and the actor can cross the obstacle's path at
+//    the raised speed before its front arrives: speed modifier and transform extent raised
 //    (`speed_up_for`) until the obstacle has passed; else carry on until TTC falls below
 //    walking.stop_ttc, then stop (`stop_for`) and start again (`resume`) when the obstacle has
 //    crossed the path or its TTC is negative;
@@ -133,6 +134,7 @@ class NavigationAgent final : public Agent {
   bool plannedAround(const PhysicalObject& o) const;
   void passOn(int32_t object, float ttc, bool imminent, const Params& p, const FrameContext& ctx);
   void decide(Threat& t, const Params& p, const FrameContext& ctx);
+  bool canPassInFront(const PhysicalObject& o, const Params& p) const;
   void walkAround(Threat& t, const Params& p);
   bool tryStepOver(Threat& t, const Params& p);
   StepOverParams stepParams() const;
