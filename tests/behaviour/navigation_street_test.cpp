@@ -124,9 +124,9 @@ TEST(NavigationStreet, LookingAroundSeesTheCarEarlierAndPassesInFrontLookingForw
               around.stopped, around.medianFirstLook);
   std::printf("look_forward: sped up %d / %d, stopped %d, median first look %.2f s\n", forward.spedUp, seeds,
               forward.stopped, forward.medianFirstLook);
-  // Measured at 02ead30: CI (seeds 1-20) look_around sped up 16 and stopped 3, look_forward
-  // stopped 16 and sped up 4; median first looks 23.2 / 28.2 s; no bump, no attention-first
-  // violation. GEPPETTO_FULL=1 (seeds 1-50): 38 / 41 of 50, medians 23.3 / 28.2 s, but this test
+  // Measured (with the session-5 foot yaw): CI (seeds 1-20) look_around sped up 16 and stopped 3,
+  // look_forward stopped 16 and sped up 4; median first looks 22.9 / 28.2 s; no bump, no
+  // attention-first violation. GEPPETTO_FULL=1 (seeds 1-50): 38 / 41 of 50, medians 23.1 / 28.2 s, but this test
   // FAILS there: look_around seeds 35 and glance 35 walk into the rubbish bin (never looked at, as
   // in the forest), look_around 36 into the car (first looked at it as it hit her), and
   // look_forward 40 stops 3.4 s after the car's collision_predicted (the rule allows 3 s).

@@ -81,9 +81,11 @@ std::shared_ptr<const WalkCycle> cycleOf(const walktest::WalkFile& wf) {
 
 // Along a straight line: steps alternate, the planted foot stays put, the speed is the clip's own,
 // the footfalls land where planned and the root does not jump when the planted foot changes.
-// 12_03 is left out of the root-jump and line checks: its cycle does not close (the right foot's
-// last and first samples differ by 5 cm sideways, 7 cm in height and 0.9 rad of yaw) and the body
-// follows the planted foot through it (a 21 cm jump, 16 cm off the line; see docs/walking.md).
+// 12_03 is held to looser root-jump and line limits: its cycle does not close (the right foot's
+// last and first samples differ by 5 cm sideways and 7 cm in height) and the body follows the
+// planted foot through it - 103 mm jump and 9.4 cm off the line since the foot's yaw also weighs
+// the ankle-to-ball direction (209 mm and 15.5 cm from the ankle's axes alone, whose estimate
+// jumped 0.4 rad at toe-off); the 1 cm goal is still missed (docs/walking.md).
 TEST(WalkGenerator, StraightLineOnEveryWalk) {
   int tested = 0;
   for (const auto& wf : kWalks) {
@@ -98,10 +100,10 @@ TEST(WalkGenerator, StraightLineOnEveryWalk) {
     ASSERT_GE(r.landedFoot.size(), 6u);
     for (size_t k = 1; k < r.landedFoot.size(); ++k) EXPECT_NE(r.landedFoot[k], r.landedFoot[k - 1]);
     EXPECT_LT(maxStanceDrift(r), 0.02f);
-    const bool toeOffTwist = std::string(wf.name) == "12_03";  // known failure, see above
+    const bool openCycle = std::string(wf.name) == "12_03";  // known shortfall, see above
     // 02_02 (skating feet) measures 1.3 cm: a known shortfall of the 1 cm goal, held at 1.5 cm.
-    const float jumpLimit = std::string(wf.name) == "02_02" ? 0.015f : 0.01f;
-    if (!toeOffTwist) EXPECT_LT(maxRootJumpAtSwitch(r), jumpLimit);
+    const float jumpLimit = std::string(wf.name) == "02_02" ? 0.015f : openCycle ? 0.12f : 0.01f;
+    EXPECT_LT(maxRootJumpAtSwitch(r), jumpLimit);
     for (size_t k = 0; k < r.planned.size(); ++k)
       EXPECT_LT(glm::length(r.planned[k] - glm::vec2(r.landedAt[k].x, r.landedAt[k].z)), 0.03f) << "footfall " << k;
     const size_t i0 = 60;  // after the first second
@@ -109,8 +111,7 @@ TEST(WalkGenerator, StraightLineOnEveryWalk) {
                         (static_cast<float>(r.frames.size() - 1 - i0) / 60.0f);
     EXPECT_NEAR(speed, cyc->clipSpeed(), 0.15f * cyc->clipSpeed());
     // It stays on the line.
-    if (!toeOffTwist)
-      for (const auto& f : r.frames) ASSERT_LT(std::fabs(f.root.translation.x), 0.1f);
+    for (const auto& f : r.frames) ASSERT_LT(std::fabs(f.root.translation.x), openCycle ? 0.11f : 0.1f);
     for (const auto& f : r.frames) ASSERT_TRUE(f.pose.finite());
   }
   if (tested < 2) GTEST_SKIP() << "GEPPETTO_SHARED/mocap is absent (only the project's walk was tested)";

@@ -19,13 +19,18 @@ FootFrame footFrame(const std::vector<RigidTransform>& fk, int ankle, int toe, f
   FootFrame f;
   f.ankle = fk[static_cast<size_t>(ankle)].translation;
   f.toe = fk[static_cast<size_t>(toe)].translation;
-  // Two estimates of the heading, each weighted by how level its axis is: the forward (z) axis
-  // (degrades as the foot pitches at heel strike and toe-off) and the sideways (x) axis, whose
-  // (cos y, 0, -sin y) turned a quarter gives (sin y, cos y) (degrades as the foot rolls).
+  // Three estimates of the heading, each weighted by how level it is: the ankle's forward (z) axis
+  // (degrades as the foot pitches at heel strike and toe-off), its sideways (x) axis, whose
+  // (cos y, 0, -sin y) turned a quarter gives (sin y, cos y) (degrades as the foot rolls), and the
+  // ankle-to-ball direction (pitch and roll turn it about a horizontal axis, so its direction on
+  // the floor holds until the foot is steep). With the axes alone the weight switched between them
+  // at toe-off: 12_03's right foot's yaw jumped 0.4 rad in one sample, and the body 21 cm.
   const glm::quat q = fk[static_cast<size_t>(ankle)].rotation;
   const glm::vec3 fw = q * glm::vec3(0, 0, 1), sd = q * glm::vec3(1, 0, 0);
-  const glm::vec2 a{fw.x, fw.z}, b{-sd.z, sd.x};
-  const glm::vec2 h = a * glm::length(a) + b * glm::length(b);
+  const glm::vec3 at = f.toe - f.ankle;
+  const float al = glm::length(at);
+  const glm::vec2 a{fw.x, fw.z}, b{-sd.z, sd.x}, c = al > 1e-6f ? glm::vec2(at.x, at.z) / al : glm::vec2(0.0f);
+  const glm::vec2 h = a * glm::length(a) + b * glm::length(b) + c * glm::length(c);
   f.yaw = glm::length(h) > 1e-9f ? yawOf(h) : 0.0f;
   f.sole = std::min(f.ankle.y - ankleRest, f.toe.y - toeRest);
   return f;

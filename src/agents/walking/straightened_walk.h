@@ -15,8 +15,8 @@ namespace gp {
 struct FootFrame {
   glm::vec3 ankle{0.0f};
   glm::vec3 toe{0.0f};   // the ball of the foot: the point Ground keeps still
-  float yaw = 0.0f;      // radians, heading of the foot (forward and sideways axes, each weighted by
-                         // how level it is)
+  float yaw = 0.0f;      // radians, heading of the foot (forward and sideways axes and the ankle-to-
+                         // ball direction, each weighted by how level it is)
   float sole = 0.0f;     // metres, estimated height of the sole's lowest point (root-space y)
   PlanarFrame planar() const { return {{toe.x, toe.z}, yaw}; }
 };
