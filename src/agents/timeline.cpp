@@ -105,15 +105,44 @@ void Timeline::unregisterComm(CommBase& c) {
 
 void Timeline::structureChanged() {
   listsDirty_ = true;
+  ++shapeEpoch_;
   invalidateFrom(0);
+}
+
+void Timeline::keyedShapeChanged() {
+  listsDirty_ = true;
+  ++shapeEpoch_;
+}
+
+void Timeline::keyedOffKeys(CommBase& c) {
+  // With the lists out of date, rebuildLists finds the comm by its mode.
+  if (listsDirty_ || c.keyedIndex_ == UINT32_MAX || c.offKeysListed_) return;
+  c.offKeysListed_ = true;
+  offKeys_.insert(std::upper_bound(offKeys_.begin(), offKeys_.end(), c.keyedIndex_), c.keyedIndex_);
 }
 
 void Timeline::rebuildLists() {
   stateful_.clear();
+  keyed_.clear();
+  varying_.clear();
   beginFrame_.clear();
+  beginAll_.clear();
+  offKeys_.clear();
   for (CommBase* c : comms_) {
-    if (c->stateful()) stateful_.push_back(c);
-    if (c->needsBeginFrame()) beginFrame_.push_back(c);
+    if (c->needsBeginFrame()) beginAll_.push_back(c);
+    if (c->kind() == CommKind::Keyed) {
+      c->keyedIndex_ = static_cast<uint32_t>(keyed_.size());
+      c->offKeysListed_ = !c->keyedFollowing();
+      if (c->offKeysListed_) offKeys_.push_back(c->keyedIndex_);
+      keyed_.push_back(c);
+      if (c->keyedVarying()) {
+        varying_.push_back(c);
+        beginFrame_.push_back(c);
+      }
+    } else if (c->stateful()) {
+      stateful_.push_back(c);
+      if (c->needsBeginFrame()) beginFrame_.push_back(c);
+    }
   }
   for (auto& v : byPhase_) v.clear();
   for (const auto& a : agents_) byPhase_[static_cast<int>(a->phase())].push_back(a.get());
@@ -149,6 +178,16 @@ void Timeline::snapshotInto(std::vector<uint8_t>& blob, std::vector<uint32_t>* s
     c->saveState(w);
     cut();
   }
+  // Keyed comms off their keys, as (index, state); the others' state is implied by their keys.
+  uint32_t off = 0;
+  for (uint32_t i : offKeys_) off += keyed_[i]->keyedFollowing() ? 0 : 1;
+  w.pod<uint32_t>(off);
+  for (uint32_t i : offKeys_) {
+    if (keyed_[i]->keyedFollowing()) continue;
+    w.pod<uint32_t>(i);
+    keyed_[i]->saveState(w);
+  }
+  cut();
   for (const auto& a : agents_) {
     a->saveState(w);
     cut();
@@ -157,9 +196,25 @@ void Timeline::snapshotInto(std::vector<uint8_t>& blob, std::vector<uint32_t>* s
 }
 
 void Timeline::load(int frame) {
+  if (listsDirty_) rebuildLists();
   const auto blob = cache_.view(frame, loadScratch_);
   StateReader r(blob.data(), blob.size());
+  // The keyed comms held or left now go back to their keys unless the frame says otherwise.
+  for (uint32_t i : offKeys_) {
+    keyed_[i]->restoreKeyed(frame);
+    keyed_[i]->offKeysListed_ = false;
+  }
+  offKeys_.clear();
   for (CommBase* c : stateful_) c->loadState(r, frame);
+  const uint32_t off = r.pod<uint32_t>();
+  for (uint32_t k = 0; k < off; ++k) {
+    const uint32_t i = r.pod<uint32_t>();
+    assert(i < keyed_.size() && (offKeys_.empty() || i > offKeys_.back()) && "a frame lists a keyed comm out of order");
+    keyed_[i]->loadState(r, frame);
+    keyed_[i]->offKeysListed_ = true;
+    offKeys_.push_back(i);
+  }
+  for (CommBase* c : varying_) c->refreshKeyed(frame);
   for (const auto& a : agents_) a->loadState(r);
   assert(r.atEnd() && "a comm or agent read back a different amount of state than it saved");
   frame_ = frame;
@@ -177,9 +232,18 @@ void Timeline::computeNext() {
   try {
     if (f == 0) {
       for (CommBase* c : comms_) c->resetToStart();
+      for (uint32_t i : offKeys_) keyed_[i]->offKeysListed_ = false;
+      offKeys_.clear();
       for (const auto& a : agents_) a->reset();
+      for (CommBase* c : beginAll_) c->beginFrame(f);
+    } else {
+      for (CommBase* c : beginFrame_) c->beginFrame(f);
+      // Held or left comms look for a key at this frame (which takes them back); the varying ones
+      // were just done. A copy, since a param-changed trigger may hold another comm.
+      offScratch_.assign(offKeys_.begin(), offKeys_.end());
+      for (uint32_t i : offScratch_)
+        if (!keyed_[i]->keyedVarying()) keyed_[i]->beginFrame(f);
     }
-    for (CommBase* c : beginFrame_) c->beginFrame(f);
     const FrameContext ctx = context(f);
     for (auto& phase : byPhase_) {
       for (Agent* a : phase) {
@@ -200,6 +264,14 @@ void Timeline::computeNext() {
   ++stats_.framesComputed;
   if (stats_.firstComputed < 0 || f < stats_.firstComputed) stats_.firstComputed = f;
   stats_.lastComputed = std::max(stats_.lastComputed, f);
+  // Comms back on their keys leave the held/left list (their state is implied again).
+  offKeys_.erase(std::remove_if(offKeys_.begin(), offKeys_.end(),
+                                [&](uint32_t i) {
+                                  if (!keyed_[i]->keyedFollowing()) return false;
+                                  keyed_[i]->offKeysListed_ = false;
+                                  return true;
+                                }),
+                 offKeys_.end());
   snapshotInto(snapshotBuf_, &segmentEnds_);
   stats_.lastBlobBytes = snapshotBuf_.size();
   cache_.store(f, snapshotBuf_, f, segmentEnds_);

@@ -6,8 +6,11 @@
 //   before it), calling advanceFrame on every agent once per recomputed frame.
 // - An edit (a key added, moved or removed, a const changed) stales the frames from the first frame
 //   whose value changed; frames before it stay cached.
-// - The state blob of a frame holds every stateful comm (keyed comms' mode and driven value,
-//   continuous comms' value) and every agent's snapshot, so restoring a frame restores everything.
+// - The state blob of a frame holds every continuous comm's value, the keyed comms that are held or
+//   left (mode and driven value; the others follow their keys, so the keys and the frame give their
+//   value) and every agent's snapshot, so restoring a frame restores everything.
+// - Per frame, only keyed comms with two or more keys, or held or left, are re-evaluated: a prop
+//   with one key costs nothing per frame.
 // - Determinism: recomputation after any sequence of edits equals a fresh run, bit for bit, because
 //   the state of frame f-1 plus the keys fully determine frame f and randomness is keyed.
 #include <memory>
@@ -89,6 +92,17 @@ class Timeline final : public CommHost, public RandomSource {
   void deliver(Agent& agent, CommBase& comm) override;
   void registerComm(CommBase& c) override;
   void unregisterComm(CommBase& c) override;
+  void keyedOffKeys(CommBase& c) override;
+  void keyedShapeChanged() override;
+
+  // Counts changes to which keyed comms are varying (two or more keys) and structural changes, so a
+  // client that keeps its own list of moving things (the world's mobile objects) knows to rebuild it.
+  uint64_t keyedShapeEpoch() const { return shapeEpoch_; }
+  // Calls fn(comm) for each keyed comm that is held or left now (or was held during this frame).
+  template <class Fn>
+  void forEachOffKeys(Fn&& fn) const {
+    for (uint32_t i : offKeys_) fn(*keyed_[i]);
+  }
 
   // The live state as the cache would store it (tests compare these bit for bit).
   std::vector<uint8_t> captureState() const {
@@ -113,7 +127,15 @@ class Timeline final : public CommHost, public RandomSource {
   uint64_t seed_;
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<Agent*> byPhase_[static_cast<int>(Phase::Count)];
-  std::vector<CommBase*> comms_, stateful_, beginFrame_;
+  std::vector<CommBase*> comms_;
+  std::vector<CommBase*> stateful_;    // continuous comms (their values are in every frame's blob)
+  std::vector<CommBase*> keyed_;       // every keyed comm; CommBase::keyedIndex_ is its position
+  std::vector<CommBase*> varying_;     // keyed comms with two or more keys
+  std::vector<CommBase*> beginFrame_;  // per frame: varying keyed comms and transient continuous ones
+  std::vector<CommBase*> beginAll_;    // at frame 0: every comm that needs beginFrame
+  std::vector<uint32_t> offKeys_;      // keyed comms held or left (indices into keyed_, ascending)
+  std::vector<uint32_t> offScratch_;   // offKeys_ copied for iteration (beginFrame may hold more)
+  uint64_t shapeEpoch_ = 0;
   bool listsDirty_ = true;
   FrameCache cache_;
   std::vector<uint8_t> loadScratch_;     // a delta-coded frame decoded for loading

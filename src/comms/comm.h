@@ -13,7 +13,11 @@
 //   3. after an agent let go (release()) and until the next key: the value it was left at;
 //   4. otherwise the interpolated keys.
 // The mode (keyed/held/left) and the value are part of the per-frame state, so scrubbing restores
-// them exactly.
+// them exactly. While a keyed comm follows its keys its state is implied by the keys and the frame,
+// so the frame's state records only the keyed comms that are held or left (the timeline keeps that
+// list); a comm with at most one key that follows it is "still": its value is the same at every
+// frame, and the timeline neither re-evaluates nor saves it. A scene of 10,000 props then costs
+// nothing per frame for the props that do not move.
 #include <cassert>
 #include <cstdint>
 #include <limits>
@@ -45,6 +49,10 @@ class CommHost {
   virtual void deliver(Agent& agent, CommBase& comm) = 0;  // param-changed trigger
   virtual void registerComm(CommBase& c) = 0;
   virtual void unregisterComm(CommBase& c) = 0;
+  // A keyed comm leaves its keys (hold() while following them): its state is now per frame.
+  virtual void keyedOffKeys(CommBase&) {}
+  // A keyed comm's key count crossed between "at most one" and "two or more" (still vs varying).
+  virtual void keyedShapeChanged() {}
 };
 
 // Documentation and limits of a comm, given where it is declared (unit and range; sliders use it).
@@ -87,7 +95,18 @@ class CommBase {
   virtual void resetToStart() = 0;       // before frame 0
   virtual void saveState(StateWriter& w) const = 0;
   virtual void loadState(StateReader& r, int frame) = 0;
+  // Keyed comms only (no-ops otherwise): the value changes from frame to frame while following the
+  // keys (two or more keys); back to following the keys at `frame`; re-evaluate at `frame` if
+  // following them.
+  virtual bool keyedVarying() const { return false; }
+  virtual bool keyedFollowing() const { return true; }
+  virtual void restoreKeyed(int) {}
+  virtual void refreshKeyed(int) {}
   void detachHost() { host_ = nullptr; }
+
+  // Free for whoever declared the comm (the world stores the owning object's index, to map the
+  // timeline's list of held comms back to objects without a lookup).
+  uint32_t ownerTag = UINT32_MAX;
 
  protected:
   void notify() {
@@ -101,6 +120,11 @@ class CommBase {
   CommInfo info_;
   bool has_ = false;
   std::vector<Agent*> dependents_;
+
+ private:
+  friend class Timeline;
+  uint32_t keyedIndex_ = UINT32_MAX;  // position among the timeline's keyed comms
+  bool offKeysListed_ = false;        // in the timeline's list of held/left keyed comms
 };
 
 template <class T>
@@ -147,6 +171,7 @@ class Comm final : public CommBase {
     Keyframes<T> old = keys_;
     keys_.set(frame, v, interp.value_or(defaultInterp()));
     staleAfterKeyEdit(old, frame, frame);
+    afterKeyEdit(old);
   }
   // Keyed: remove the key at `frame` (an error if there is none).
   void removeKey(int frame) {
@@ -154,6 +179,7 @@ class Comm final : public CommBase {
     Keyframes<T> old = keys_;
     if (!keys_.remove(frame)) fail("no key at frame " + std::to_string(frame) + " to remove");
     staleAfterKeyEdit(old, frame, frame);
+    afterKeyEdit(old);
   }
   // Keyed: move the key at `from` to `to` (replacing any key there).
   void moveKey(int from, int to) {
@@ -166,6 +192,7 @@ class Comm final : public CommBase {
     keys_.remove(from);
     keys_.set(to, copy.value, copy.interp);
     staleAfterKeyEdit(old, std::min(from, to), std::max(from, to));
+    afterKeyEdit(old);
   }
   const Keyframes<T>& keys() const { return keys_; }
   // The keyed value (layer 4) at a possibly fractional frame, and its rate of change per second.
@@ -218,6 +245,7 @@ class Comm final : public CommBase {
   // Keyed layering: an agent takes the quantity over from the keys (value unchanged until it writes).
   void hold(uint32_t holder) {
     assert(kind_ == CommKind::Keyed);
+    if (mode_ == Mode::Keyed) host_->keyedOffKeys(*this);
     mode_ = Mode::Held;
     holder_ = holder;
   }
@@ -276,6 +304,20 @@ class Comm final : public CommBase {
       }
     }
   }
+  bool keyedVarying() const override { return kind_ == CommKind::Keyed && keys_.size() >= 2; }
+  bool keyedFollowing() const override { return mode_ == Mode::Keyed; }
+  void restoreKeyed(int frame) override {
+    if (kind_ != CommKind::Keyed) return;
+    mode_ = Mode::Keyed;
+    has_ = !keys_.empty();
+    if (has_) value_ = keys_.eval(frame);
+  }
+  void refreshKeyed(int frame) override {
+    if (kind_ == CommKind::Keyed && mode_ == Mode::Keyed && !keys_.empty()) {
+      value_ = keys_.eval(frame);
+      has_ = true;
+    }
+  }
   void loadState(StateReader& r, int frame) override {
     if (kind_ == CommKind::Continuous) {
       has_ = r.pod<uint8_t>() != 0;
@@ -311,8 +353,20 @@ class Comm final : public CommBase {
       fail("a key at frame " + std::to_string(frame) + " is beyond the scene's last frame " +
            std::to_string(host_->length() - 1));
   }
-  // Finds the first frame whose keyed value differs between the old and new keys and stales from
-  // there. Only the segments near the edited keys can differ, so the scan starts two keys before.
+  // After an edit: tell the host when the comm moved between still and varying, and keep a still
+  // comm that follows its keys at its (new) constant value, since the timeline no longer
+  // re-evaluates it frame by frame.
+  void afterKeyEdit(const Keyframes<T>& old) {
+    if ((old.keys().size() >= 2) != (keys_.keys().size() >= 2)) host_->keyedShapeChanged();
+    if (mode_ == Mode::Keyed && keys_.keys().size() <= 1 && has_) {
+      has_ = !keys_.empty();
+      if (has_) value_ = keys_.eval(0);
+    }
+  }
+  // Finds the first frame whose keyed value or rate of change (an object's derived velocity, which
+  // looks ahead along the segment starting at the frame) differs between the old and new keys, or
+  // that gained or lost a key, and stales from there.
+  // Only the segments near the edited keys can differ, so the scan starts two keys before.
   void staleAfterKeyEdit(const Keyframes<T>& old, int lo, int hi) {
     if (old.empty() != keys_.empty()) {
       host_->invalidateFrom(0);
@@ -322,7 +376,9 @@ class Comm final : public CommBase {
     const int start = std::min(old.influenceStart(lo), keys_.influenceStart(lo));
     const int n = host_->length();
     for (int f = start; f < n; ++f) {
-      if (!equalValue(old.eval(f), keys_.eval(f)) || old.hasKeyAt(f) != keys_.hasKeyAt(f)) {
+      // A key that changes no value still releases a holder there.
+      if (!equalValue(old.eval(f), keys_.eval(f)) || !equalValue(old.ratePerFrame(f), keys_.ratePerFrame(f)) ||
+          old.hasKeyAt(f) != keys_.hasKeyAt(f)) {
         host_->invalidateFrom(f);
         return;
       }

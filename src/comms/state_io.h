@@ -1,6 +1,7 @@
 #pragma once
 // StateWriter/StateReader: the byte blobs the frame cache keeps. Every stateful comm and agent
 // appends its per-frame state in a fixed order and reads it back in the same order.
+#include <algorithm>
 #include <cassert>
 #include <cstdint>
 #include <cstring>
@@ -14,8 +15,11 @@ class StateWriter {
   explicit StateWriter(std::vector<uint8_t>& out) : out_(out) {}
   void raw(const void* p, size_t n) {
     if (n == 0) return;  // an empty vector's data() may be null
-    const auto* b = static_cast<const uint8_t*>(p);
-    out_.insert(out_.end(), b, b + n);
+    // Most writes are a few bytes: grow by doubling and copy, rather than a range insert per write.
+    const size_t s = out_.size();
+    if (out_.capacity() - s < n) out_.reserve(std::max(out_.capacity() * 2, s + n));
+    out_.resize(s + n);
+    std::memcpy(out_.data() + s, p, n);
   }
   template <class T>
   void pod(const T& v) {

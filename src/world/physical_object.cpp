@@ -12,7 +12,9 @@ PhysicalObject::PhysicalObject(CommBundle& b, std::string id, uint32_t index, Me
                                glm::vec3 colour)
     : position(b.addKeyed<glm::vec3>("position", glm::vec3(0), {"bottom centre of the bounding box, world, m"})),
       orientation(b.addKeyed<glm::quat>("orientation", glm::quat(1, 0, 0, 0), {"orientation, world (unit quaternion)"})),
-      velocity(b.addContinuous<glm::vec3>("velocity", glm::vec3(0), {"velocity, world, m/s"})),
+      // Keyed at zero and held by the world while it writes it, so a prop that never moves has no
+      // per-frame velocity state (a still keyed comm), while a moving one's is kept every frame.
+      velocity(b.addKeyed<glm::vec3>("velocity", glm::vec3(0), {"velocity, world, m/s (derived by the world)"})),
       bboxMin(b.addConst<glm::vec3>("bbox_min", mesh->bboxMin, {"bounding box minimum corner, object frame, m"})),
       bboxMax(b.addConst<glm::vec3>("bbox_max", mesh->bboxMax, {"bounding box maximum corner, object frame, m"})),
       person(b.addConst<bool>("person", f.person, {"flag: a person"})),

@@ -1,8 +1,18 @@
 #include "world/world.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gp {
+
+namespace {
+// The world writes an object's velocity by holding its keyed comm (see PhysicalObject): the holder
+// id is the writing agent's index.
+void setVelocity(PhysicalObject& o, const glm::vec3& v, uint32_t holder) {
+  if (!o.velocity.held()) o.velocity.hold(holder);
+  o.velocity.set(v);
+}
+}  // namespace
 
 glm::vec3 Launch::initialVelocity() const {
   const double el = glm::radians(elevation), az = glm::radians(azimuth);
@@ -16,15 +26,28 @@ class WorldUpdate final : public Agent {
   explicit WorldUpdate(World& w) : Agent("world.update"), w_(w) {}
   Phase phase() const override { return Phase::World; }
   void advanceFrame(const FrameContext& c) override {
-    w_.refreshIndex();
-    for (auto& o : w_.objects_) {
-      w_.frameStart_[o->index()] = *o->position.ptr();
-      if (o->velocityDriven || !o->position.followsKeys()) continue;
-      const glm::vec3 v = o->position.keyedRatePerFrame(c.frame) * static_cast<float>(c.fps);
-      if (!(v == *o->velocity.ptr())) o->velocity.set(v);
+    auto visit = [&](PhysicalObject& o) {
+      w_.frameStart_[o.index()] = *o.position.ptr();
+      if (o.velocityDriven || !o.position.followsKeys()) return;
+      const glm::vec3 v = o.position.keyedRatePerFrame(c.frame) * static_cast<float>(c.fps);
+      if (!(v == *o.velocity.ptr())) setVelocity(o, v, index());
+    };
+    w_.collectMobile();
+    if (c.frame == 0 || w_.sweepAll_) {
+      w_.refreshIndex();
+      for (auto& o : w_.objects_) visit(*o);
+      w_.sweepAll_ = false;
+      return;
+    }
+    for (uint32_t i : w_.mobile_) {
+      w_.refreshOne(i);
+      visit(*w_.objects_[i]);
     }
   }
-  void loadState(StateReader&) override { w_.refreshIndex(); }
+  void loadState(StateReader&) override {
+    w_.refreshIndex();
+    w_.sweepAll_ = true;
+  }
 
  private:
   World& w_;
@@ -40,7 +63,7 @@ class BallisticMotion final : public Agent {
   void advanceFrame(const FrameContext& c) override {
     const double t = c.time - l_.launchTime;
     if (t < 0) {
-      if (!(glm::vec3(0) == *o_.velocity.ptr())) o_.velocity.set(glm::vec3(0));
+      if (!(glm::vec3(0) == *o_.velocity.ptr())) setVelocity(o_, glm::vec3(0), index());
       return;
     }
     if (!o_.position.held()) {
@@ -80,7 +103,7 @@ class BallisticMotion final : public Agent {
       v = glm::dvec3(0);
     }
     o_.position.set(glm::vec3(p));
-    o_.velocity.set(glm::vec3(v));
+    setVelocity(o_, glm::vec3(v), index());
   }
 
  private:
@@ -106,15 +129,24 @@ class VelocityRecord final : public Agent {
   explicit VelocityRecord(World& w) : Agent("world.velocity"), w_(w) {}
   Phase phase() const override { return Phase::Record; }
   void advanceFrame(const FrameContext& c) override {
-    for (auto& o : w_.objects_) {
-      if (o->velocityDriven || o->position.followsKeys()) continue;
+    // Objects moved by agents are exactly those whose position is held or left, which the timeline
+    // lists (including those taken hold of during this frame), in object order.
+    // Collected first: writing a velocity holds its comm, which adds to the list being walked.
+    moved_.clear();
+    w_.timeline_.forEachOffKeys([&](CommBase& comm) {
+      if (comm.ownerTag >= w_.objects_.size()) return;
+      PhysicalObject& o = *w_.objects_[comm.ownerTag];
+      if (&comm == &o.position && !o.velocityDriven) moved_.push_back(&o);
+    });
+    for (PhysicalObject* o : moved_) {
       const glm::vec3 v = (*o->position.ptr() - w_.frameStart_[o->index()]) * static_cast<float>(c.fps);
-      if (!(v == *o->velocity.ptr())) o->velocity.set(v);
+      if (!(v == *o->velocity.ptr())) setVelocity(*o, v, index());
     }
   }
 
  private:
   World& w_;
+  std::vector<PhysicalObject*> moved_;
 };
 
 World::World(Timeline& t, float gridCell) : timeline_(t), bundle_(t.root().child("objects")), grid_(gridCell) {}
@@ -136,6 +168,10 @@ PhysicalObject& World::addObject(const std::string& id, MeshPtr mesh, const Obje
   frameStart_.push_back(glm::vec3(0));
   perceived_.push_back(glm::vec3(NAN));
   perceivedStamp_.push_back(0);
+  mobileStamp_.push_back(0);
+  // Ties the comms whose holding makes the object move back to it (CommBase::ownerTag).
+  o->position.ownerTag = index;
+  o->orientation.ownerTag = index;
   return *o;
 }
 
@@ -159,15 +195,39 @@ PhysicalObject* World::find(std::string_view id) const {
   return it == byId_.end() ? nullptr : objects_[it->second].get();
 }
 
+void World::refreshOne(uint32_t index) {
+  const PhysicalObject& o = *objects_[index];
+  const glm::vec3 p = *o.position.ptr();
+  glm::vec3& f = filed_[index];
+  if (p == f) return;  // NaN (never filed) compares unequal
+  f = p;
+  const glm::vec3 c = o.centre();
+  grid_.update(index, glm::vec2(c.x, c.z), o.footprintRadius());
+}
+
 void World::refreshIndex() {
-  for (auto& o : objects_) {
-    const glm::vec3 p = *o->position.ptr();
-    glm::vec3& f = filed_[o->index()];
-    if (p == f) continue;  // NaN (never filed) compares unequal
-    f = p;
-    const glm::vec3 c = o->centre();
-    grid_.update(o->index(), glm::vec2(c.x, c.z), o->footprintRadius());
+  for (uint32_t i = 0; i < objects_.size(); ++i) refreshOne(i);
+}
+
+void World::collectMobile() {
+  if (shapeSeen_ != timeline_.keyedShapeEpoch()) {
+    keyedMobile_.clear();
+    for (const auto& o : objects_)
+      if (o->velocityDriven || o->position.keyedVarying() || o->orientation.keyedVarying()) keyedMobile_.push_back(o->index());
+    shapeSeen_ = timeline_.keyedShapeEpoch();
   }
+  ++mobileEpoch_;
+  mobile_.assign(keyedMobile_.begin(), keyedMobile_.end());
+  for (uint32_t i : mobile_) mobileStamp_[i] = mobileEpoch_;
+  const size_t keyedCount = mobile_.size();
+  timeline_.forEachOffKeys([&](CommBase& comm) {
+    const uint32_t i = comm.ownerTag;
+    if (i >= objects_.size() || (&comm != &objects_[i]->position && &comm != &objects_[i]->orientation)) return;
+    if (mobileStamp_[i] == mobileEpoch_) return;
+    mobileStamp_[i] = mobileEpoch_;
+    mobile_.push_back(i);
+  });
+  if (mobile_.size() > keyedCount) std::sort(mobile_.begin(), mobile_.end());
 }
 
 }  // namespace gp

@@ -8,6 +8,10 @@
 //                                follow their keys from the keys' rate of change
 //   BallisticMotion (Phase::World)  flies launched objects (projectile motion, optional drag)
 //   VelocityRecord (Phase::Record)  velocity of objects agents moved this frame, by difference
+// The per-frame work touches only the objects that can move: a position or orientation with two or
+// more keys, one held or left by an agent, or a launch. An object that stands on one key keeps its
+// grid entry and its zero velocity without being visited (the whole world is swept at frame 0 and
+// after a frame is restored), so 10,000 props cost no more per frame than 100.
 #include <cassert>
 #include <memory>
 #include <string>
@@ -75,6 +79,8 @@ class World {
   // Neighbourhood queries (ground plane) at the current frame's positions.
   const SpatialGrid& grid() const { return grid_; }
   void refreshIndex();  // files every object whose position changed (called by WorldUpdate)
+  // The objects that may move in the frame being computed (ascending indices): see the top.
+  const std::vector<uint32_t>& mobile() const { return mobile_; }
   template <class Fn>
   void within(const glm::vec3& p, float r, Fn&& fn) const {
     grid_.within(glm::vec2(p.x, p.z), r, [&](uint32_t i) { fn(*objects_[i]); });
@@ -100,6 +106,14 @@ class World {
   SpatialGrid grid_;
   std::vector<glm::vec3> filed_;       // position each object was last filed at
   std::vector<glm::vec3> frameStart_;  // positions at the start of this frame (agent-driven objects)
+  void refreshOne(uint32_t index);
+  void collectMobile();
+  std::vector<uint32_t> keyedMobile_;  // varying keys or launched; rebuilt when the shape epoch moves
+  uint64_t shapeSeen_ = UINT64_MAX;
+  std::vector<uint32_t> mobile_;
+  std::vector<uint64_t> mobileStamp_;
+  uint64_t mobileEpoch_ = 0;
+  bool sweepAll_ = true;  // the next frame visits every object (after a restore)
   // perceivedCentre's values, and the frame (an epoch counted by the World phase) each is for.
   mutable std::vector<glm::vec3> perceived_;
   mutable std::vector<uint64_t> perceivedStamp_;

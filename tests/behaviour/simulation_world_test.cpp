@@ -66,6 +66,108 @@ TEST(WorldMotion, DragShortensTheFlight) {
   EXPECT_GT(withDrag, 0.0f);
 }
 
+// Picks a prop up at frame 30, carries it along +x, puts it down at 61 (it stays where it was left
+// until a key takes it back), as a hand action would; the frame number is its only state.
+class Carrier final : public Agent {
+ public:
+  explicit Carrier(PhysicalObject& o) : Agent("carrier"), o_(o) {}
+  Phase phase() const override { return Phase::Behaviour; }
+  void advanceFrame(const FrameContext& c) override {
+    if (c.frame < 30 || c.frame > 61) return;
+    if (c.frame == 61) {
+      o_.position.release();
+      return;
+    }
+    if (!o_.position.held()) o_.position.hold(index());
+    o_.position.set(*o_.position.ptr() + glm::vec3(0.1f, 0, 0));
+  }
+
+ private:
+  PhysicalObject& o_;
+};
+
+// Props on one key, a keyed car and a carried box; frames [0, 120).
+struct Props {
+  Timeline t{{.fps = 25, .length = 120}};
+  World w{t, 2.0f};
+  PhysicalObject* car;
+  PhysicalObject* box;
+  explicit Props(int props) {
+    for (int i = 0; i < props; ++i)
+      w.addObject("p" + std::to_string(i), makeBox({0.5f, 1, 0.5f}), {}).position.setKey(0, {3.0f * (i % 30), 0, 3.0f * (i / 30) + 10});
+    car = &w.addObject("car", makeBox({1.8f, 1.4f, 4.2f}), {.moving = true, .avoid = true});
+    car->position.setKey(0, {-20, 0, 0});
+    car->position.setKey(100, {20, 0, 0});
+    box = &w.addObject("box", makeBox({0.3f, 0.3f, 0.3f}), {});
+    box->position.setKey(0, {0, 0, -5});
+    w.addAgents();
+    t.add<Carrier>(*box);
+  }
+  std::vector<std::vector<uint8_t>> states() {
+    std::vector<std::vector<uint8_t>> out;
+    for (int f = 0; f < t.length(); ++f) {
+      t.goTo(f);
+      out.push_back(t.captureState());
+    }
+    return out;
+  }
+};
+
+TEST(WorldMotion, PropsOnOneKeyAreLeftOutOfThePerFrameWork) {
+  Props s(500);
+  const uint32_t car = s.car->index(), box = s.box->index();
+  s.t.goTo(10);
+  EXPECT_EQ(s.w.mobile(), std::vector<uint32_t>({car})) << "only the keyed car can move before the box is picked up";
+  s.t.goTo(40);
+  EXPECT_EQ(s.w.mobile(), std::vector<uint32_t>({car, box})) << "the carried box moves";
+  // The grid follows the carried box and, scrubbed back, finds it where it was.
+  auto near = [&](glm::vec3 p) {
+    bool found = false;
+    s.w.within(p, 0.2f, [&](const PhysicalObject& o) { found |= &o == s.box; });
+    return found;
+  };
+  s.t.goTo(90);  // left at x = 3.1 since frame 61
+  EXPECT_NEAR(s.box->position.ptr()->x, 3.1f, 1e-4f);
+  EXPECT_TRUE(near({3.1f, 0, -5}));
+  EXPECT_FALSE(near({0, 0, -5}));
+  EXPECT_EQ(*s.box->velocity.ptr(), glm::vec3(0)) << "left, it stands still";
+  s.t.goTo(45);
+  EXPECT_NEAR(s.box->velocity.ptr()->x, 0.1f * 25, 1e-3f) << "carried, its velocity is recorded";
+  s.t.goTo(20);
+  EXPECT_TRUE(near({0, 0, -5}));
+  EXPECT_EQ(s.box->position.ptr()->x, 0.0f);
+  // 500 props add nothing to a frame's state.
+  Props few(0);
+  few.t.goTo(20);
+  EXPECT_EQ(s.t.captureState().size(), few.t.captureState().size());
+}
+
+TEST(WorldMotion, EditsThatMakeAPropStillOrMovingMatchAFreshRunBitForBit) {
+  // Compute, scrub and edit one scene; build the end result directly in another; every frame's
+  // state must be the same bytes.
+  Props edited(40);
+  edited.t.goTo(119);
+  for (int f : {70, 5, 33, 100, 61, 0}) edited.t.goTo(f);
+  edited.car->position.removeKey(100);               // the car becomes a still prop
+  edited.t.goTo(80);
+  edited.w.find("p7")->position.setKey(50, {1, 0, 1});  // a prop starts to move
+  edited.t.goTo(30);
+  edited.box->position.setKey(40, {0, 0, -5});       // a key takes the carried box back at 40
+  edited.t.goTo(119);
+  const auto got = edited.states();
+
+  Props fresh(40);
+  fresh.car->position.removeKey(100);
+  fresh.w.find("p7")->position.setKey(50, {1, 0, 1});
+  fresh.box->position.setKey(40, {0, 0, -5});
+  const auto want = fresh.states();
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t f = 0; f < got.size(); ++f) ASSERT_EQ(got[f], want[f]) << "frame " << f;
+  fresh.t.goTo(45);
+  EXPECT_NEAR(fresh.box->position.ptr()->x, 0.6f, 1e-5f) << "the key at 40 took it back; carried again from there";
+  EXPECT_EQ(*fresh.car->velocity.ptr(), glm::vec3(0)) << "the car on one key stands still";
+}
+
 TEST(WorldIndex, GridQueriesMatchBruteForce) {
   Timeline t({.length = 2});
   World w(t, 2.0f);

@@ -114,14 +114,16 @@ TEST(CommKeyed, KeyEditStalesFromFirstChangedFrame) {
   c.setKey(120, 1.0);
   EXPECT_EQ(t.validEnd(), 120);
   t.goTo(199);
-  c.setKey(120, 2.0);  // changes 101..149
-  EXPECT_EQ(t.validEnd(), 101);
+  // A changed rate of change stales too (the derived velocity of an object on these keys): it looks
+  // ahead along the segment starting at the frame, so it changes a frame before the value does.
+  c.setKey(120, 2.0);  // changes the values 101..149, the rate from 100
+  EXPECT_EQ(t.validEnd(), 100);
   t.goTo(199);
-  c.moveKey(150, 160);  // segment 120..150 becomes 120..160: changes from 121
-  EXPECT_EQ(t.validEnd(), 121);
+  c.moveKey(150, 160);  // segment 120..150 becomes 120..160: the rate changes from 120
+  EXPECT_EQ(t.validEnd(), 120);
   t.goTo(199);
   c.removeKey(160);  // the value after 120 is then held at 2
-  EXPECT_EQ(t.validEnd(), 121);
+  EXPECT_EQ(t.validEnd(), 120);
 }
 
 TEST(CommContinuous, CarriesOverAndTransientResets) {
