@@ -94,14 +94,15 @@ TEST(BackgroundCompute, TheHookSeesTheLookedAtFrameOnceComputedAndRequestedFrame
 
 TEST(BackgroundCompute, HoldParksTheWorkerBetweenFrames) {
   Document d(parseSceneText(kScene, "s.json"));
-  BackgroundCompute bg(d, {});
-  bg.hold(true);
+  // Started held (a worker started free may compute many frames before a hold(true) arrives on a
+  // loaded machine): nothing is computed until released.
+  BackgroundCompute bg(d, {}, /*startHeld=*/true);
   bg.lookAt(100);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   const long a = bg.framesComputed();
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   EXPECT_EQ(bg.framesComputed(), a) << "held: no frame computed";
-  EXPECT_LE(a, 1);
+  EXPECT_EQ(a, 0);
   bg.hold(false);
   EXPECT_TRUE(waitUntil([&] { return bg.framesReady() == 120; }));
 }

@@ -5,8 +5,9 @@
 
 namespace gp {
 
-BackgroundCompute::BackgroundCompute(Document& doc, FrameHook hook) : doc_(doc), hook_(std::move(hook)) {
+BackgroundCompute::BackgroundCompute(Document& doc, FrameHook hook, bool startHeld) : doc_(doc), hook_(std::move(hook)) {
   ready_ = doc_.framesReady();
+  hold_ = startHeld;
   worker_ = std::thread([this] { run(); });
 }
 

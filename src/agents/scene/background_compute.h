@@ -30,7 +30,9 @@ namespace gp {
 class BackgroundCompute {
  public:
   using FrameHook = std::function<void(int frame)>;
-  BackgroundCompute(Document& doc, FrameHook hook);
+  // startHeld: the worker starts parked (as after hold(true)), so a caller can set what to look at
+  // before any frame is computed; otherwise it starts computing at once.
+  BackgroundCompute(Document& doc, FrameHook hook, bool startHeld = false);
   ~BackgroundCompute();  // stops after the current frame and joins
   BackgroundCompute(const BackgroundCompute&) = delete;
   BackgroundCompute& operator=(const BackgroundCompute&) = delete;
