@@ -19,6 +19,9 @@ if(GEPPETTO_SANITIZE)
   # Checks too slow for the optimised build (which keeps its ordinary asserts), run by the whole
   # suite in this one (src/world/world.h: perception's centres equal the objects' own).
   add_compile_definitions(GEPPETTO_EXPENSIVE_CHECKS)
+  # Lets the slowest statistical tests run a smaller size here (their statistics are the optimised
+  # build's to check).
+  add_compile_definitions(GEPPETTO_SANITIZED)
   add_link_options(-fsanitize=address,undefined)
   if(GEPPETTO_FUZZ)
     add_compile_options(-fsanitize=fuzzer-no-link)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds, and runs the whole test suite: an ordinary optimised build,
-# then (unless GEPPETTO_SKIP_SANITIZE=1) a clang AddressSanitizer + UBSan build of the same tests.
+# then (unless GEPPETTO_SKIP_SANITIZE=1) a clang AddressSanitizer + UBSan build of the same tests
+# (line tables only: reports keep file and line, and a file compiles 10-20 % quicker than with -g).
 # Heavy statistical tests run at their CI size; GEPPETTO_FULL=1 selects the full size.
 # The sanitizer build also builds the libFuzzer targets (tests/fuzz) and runs each for a few
 # seconds (GEPPETTO_FUZZ_SECONDS, default 7) on its seed corpus; a crash fails the run.
@@ -18,7 +19,7 @@ echo "== tests (Release)"
 if [[ "${GEPPETTO_SKIP_SANITIZE:-0}" != 1 ]]; then
   echo "== build (clang, ASan + UBSan)"
   CC=clang CXX=clang++ cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug \
-    -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DGEPPETTO_SANITIZE=ON -DGEPPETTO_FUZZ=ON >/dev/null
+    -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" -DGEPPETTO_SANITIZE=ON -DGEPPETTO_FUZZ=ON >/dev/null
   cmake --build build/sanitize -j"$jobs"
   echo "== tests (ASan + UBSan)"
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"

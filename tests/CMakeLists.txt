@@ -20,7 +20,8 @@ endforeach()
 
 # Benchmarks (Google Benchmark): not part of the timed suite; `geppetto bench` runs them.
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
-if(bench_srcs)
+# Not in the sanitizer build, which never runs them (CI time).
+if(bench_srcs AND NOT GEPPETTO_SANITIZE)
   add_executable(geppetto_bench ${bench_srcs})
   target_link_libraries(geppetto_bench PRIVATE gp_behaviour benchmark::benchmark_main)
   target_include_directories(geppetto_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,7 +3,9 @@
 // walk into depends on where they look: bumps into trees must not decrease as look_forward falls,
 // 0.1 must bump significantly more than 0.9 (one-sided Mann-Whitney U over the per-run counts),
 // and at 0.9 there is less than one bump per actor in ten runs. CI size: 12 seeds per preset
-// (p < 0.05); GEPPETTO_FULL=1: the 50 seeds (p < 0.01).
+// (p < 0.05); GEPPETTO_FULL=1: the 50 seeds (p < 0.01). In the sanitizer build (about 12x
+// slower) it runs 2 seeds per preset with the per-run checks only: the statistics are the Release
+// run's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -82,7 +84,7 @@ double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.
 TEST(NavigationForest, LookingAroundWalksIntoMoreTreesThanLookingForward) {
   const SceneDescription scene = navtest::sceneFile("nav_forest.json");
   ASSERT_EQ(scene.actors.size(), 4u);
-  const int seeds = full() ? 50 : 12;
+  const int seeds = full() ? 50 : navtest::kSanitized ? 2 : 12;
   const PresetRuns forward = runPreset(scene, 0.9, seeds);
   const PresetRuns middle = runPreset(scene, 0.5, seeds);
   const PresetRuns around = runPreset(scene, 0.1, seeds);
@@ -93,6 +95,8 @@ TEST(NavigationForest, LookingAroundWalksIntoMoreTreesThanLookingForward) {
               seeds, mean(forward.bumps) * seeds, mean(middle.bumps) * seeds, mean(around.bumps) * seeds,
               mean(forward.bumps) / 4, mean(middle.bumps) / 4, mean(around.bumps) / 4, p, forward.arrivals,
               middle.arrivals, around.arrivals, actorRuns);
+  EXPECT_EQ(forward.attentionViolations + middle.attentionViolations + around.attentionViolations, 0);
+  if (navtest::kSanitized && !full()) return;
   // Not decreasing as look_forward falls.
   EXPECT_LE(mean(forward.bumps), mean(middle.bumps));
   EXPECT_LE(mean(middle.bumps), mean(around.bumps));
@@ -103,7 +107,6 @@ TEST(NavigationForest, LookingAroundWalksIntoMoreTreesThanLookingForward) {
   // They get through the forest (the detours do not trap them).
   EXPECT_GE(forward.arrivals, 0.9 * actorRuns);
   EXPECT_GE(around.arrivals, 0.9 * actorRuns);
-  EXPECT_EQ(forward.attentionViolations + middle.attentionViolations + around.attentionViolations, 0);
 }
 
 }  // namespace

@@ -8,7 +8,8 @@
 // preset: no bump, and attention first (each walk_around / step_over / stop_for / speed_up_for
 // preceded within 3 s by a fixation and a collision_predicted for the object, or imminent_in_path).
 // CI size: 20 seeds for each of the two contrasted presets, 10 for the glancing one (about 5 s in
-// Release); GEPPETTO_FULL=1: 50 seeds each.
+// Release); GEPPETTO_FULL=1: 50 seeds each. In the sanitizer build (about 8x slower) 3 seeds each,
+// with every per-run check but not the proportions, which are the Release run's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -117,7 +118,7 @@ Preset runPreset(const std::string& file, int seeds) {
 }
 
 TEST(NavigationStreet, LookingAroundSeesTheCarEarlierAndPassesInFrontLookingForwardStops) {
-  const int seeds = full() ? 50 : 20;
+  const int seeds = full() ? 50 : navtest::kSanitized ? 3 : 20;
   const Preset around = runPreset("nav_street_look_around.json", seeds);
   const Preset forward = runPreset("nav_street_look_forward.json", seeds);
   std::printf("look_around: sped up %d / %d, stopped %d, median first look %.2f s\n", around.spedUp, seeds,
@@ -130,6 +131,7 @@ TEST(NavigationStreet, LookingAroundSeesTheCarEarlierAndPassesInFrontLookingForw
   // FAILS there: look_around seeds 35 and glance 35 walk into the rubbish bin (never looked at, as
   // in the forest), look_around 36 into the car (first looked at it as it hit her), and
   // look_forward 40 stops 3.4 s after the car's collision_predicted (the rule allows 3 s).
+  if (navtest::kSanitized && !full()) return;
   EXPECT_LE(around.medianFirstLook, forward.medianFirstLook - 1.0) << "looking around should see the car at least 1 s earlier";
   EXPECT_GE(around.spedUp, (seeds * 6 + 9) / 10) << "looking around should mostly speed up (>= 60 %)";
   EXPECT_GE(forward.stopped, (seeds * 6 + 9) / 10) << "looking forward should mostly stop (>= 60 %)";
@@ -141,7 +143,7 @@ TEST(NavigationStreet, LookingAroundSeesTheCarEarlierAndPassesInFrontLookingForw
 TEST(NavigationStreet, GlancingWalksTheStreetWithoutABump) {
   // (Measured over 20 seeds: sped up in 19; in the other the car was never on a collision course
   // with her when she looked at it - she was later to the road - and she crossed behind it.)
-  const int seeds = full() ? 50 : 10;
+  const int seeds = full() ? 50 : navtest::kSanitized ? 3 : 10;
   const Preset glance = runPreset("nav_street_glance.json", seeds);
   std::printf("glance: sped up %d / %d, stopped %d, median first look %.2f s\n", glance.spedUp, seeds, glance.stopped,
               glance.medianFirstLook);

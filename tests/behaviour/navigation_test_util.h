@@ -11,6 +11,14 @@
 
 namespace gp::navtest {
 
+// True in the AddressSanitizer + UBSan build (GEPPETTO_SANITIZE), where a scene runs about ten times
+// slower: the statistical scene tests then run a few seeds with their per-run checks only.
+#ifdef GEPPETTO_SANITIZED
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 inline SceneDescription sceneFile(const std::string& name) {
   return loadScene(std::string(GEPPETTO_SOURCE_DIR) + "/assets/scenes/" + name);
 }
