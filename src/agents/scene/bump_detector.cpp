@@ -50,14 +50,18 @@ void BumpDetector::advanceFrame(const FrameContext&) {
   int32_t over = steppingOver_ && steppingOver_->hasValue() ? *steppingOver_->ptr() : -1;
   const bool feetKnown = feet_[0] && feet_[1] && feet_[0]->hasValue() && feet_[1]->hasValue();
   if (over < 0 || static_cast<size_t>(over) >= world_.size() || !feetKnown) over = -1;
-  world_.within(feet, kBodyRadius + 0.05f, [&](PhysicalObject& o) {
+  // Each body cylinder's radius is its actor's walking.body_radius (the mesh Simulation built).
+  auto radiusOf = [](const PhysicalObject& o) { return std::max(1e-3f, (*o.bboxMax.ptr()).x); };
+  const float radius = radiusOf(actor_.body());
+  world_.within(feet, radius + 0.05f, [&](PhysicalObject& o) {
     if (o.index() == self || static_cast<int32_t>(o.index()) == over) return;
     bool hit = false;
     if (*o.person.ptr()) {
       const glm::vec3 d = *o.position.ptr() - feet;
-      hit = d.x * d.x + d.z * d.z < 4 * kBodyRadius * kBodyRadius;
+      const float reach = radius + radiusOf(o);
+      hit = d.x * d.x + d.z * d.z < reach * reach;
     } else if (*o.avoid.ptr()) {
-      hit = overlaps(feet, kBodyRadius, kBodyHeight, o);
+      hit = overlaps(feet, radius, kBodyHeight, o);
     }
     if (hit) now.push_back(o.index());
   });

@@ -1,7 +1,8 @@
 #pragma once
-// BumpDetector: reports a `bump` event when an actor's body volume (a vertical cylinder of
-// kBodyRadius around the pelvis, ground to kBodyHeight) overlaps an avoid object's oriented box or
-// another actor's body, once per contact episode (again only after the contact has ended).
+// BumpDetector: reports a `bump` event when an actor's body volume (a vertical cylinder of the
+// actor's walking.body_radius around the pelvis, ground to kBodyHeight) overlaps an avoid object's
+// oriented box or another actor's body, once per contact episode (again only after the contact
+// has ended).
 // The object the actor is stepping over (the navigation agent's `walk.stepping_over`, from the
 // planning of the step over to its end) is judged by the feet instead: stepping over it puts the
 // body cylinder over the low box by design, so only a foot's lowest sole point (the mannequin's

@@ -95,8 +95,12 @@ Simulation::Simulation(const SceneDescription& scene, const SimulationOptions& o
     }
   }
   CommBundle& actorsBundle = timeline_->root().child("actors");
-  const MeshPtr bodyMesh = makeCylinder(kBodyRadius, kBodyHeight, 12);
+  // The body cylinder has the actor's own walking.body_radius, so other actors see its footprint.
+  std::map<double, MeshPtr> bodyMeshes;
   for (const ActorDesc& a : scene.actors) {
+    const double radius = a.walking.contains("body_radius") ? a.walking.at("body_radius").get<double>() : kBodyRadius;
+    MeshPtr& bodyMesh = bodyMeshes[radius];
+    if (!bodyMesh) bodyMesh = makeCylinder(static_cast<float>(radius), kBodyHeight, 12);
     PhysicalObject& body = world_->addObject(a.id, bodyMesh,
                                              ObjectFlags{.person = true, .moving = true, .avoid = true, .occluding = false},
                                              glm::vec3(0.85f, 0.75f, 0.6f));
