@@ -50,6 +50,9 @@ constexpr float kCentralDeg = 10.0f;
 // s: an obstacle still in the path and in central vision this long after the last look at it
 // captures attention again (a judgement made from afar, or while turning, is renewed).
 constexpr float kRecapture = 1.0f;
+// s: stopped for an obstacle that stands still and has priority (goesFirst), the actor waits this
+// long for it to go before starting again anyway (it may have stopped for good).
+constexpr float kYieldWait = 3.0f;
 
 glm::vec2 xz(glm::vec3 v) { return {v.x, v.z}; }
 glm::vec2 leftOf(glm::vec2 f) { return {f.y, -f.x}; }
@@ -126,6 +129,45 @@ glm::vec3 seenVelocity(const PhysicalObject& o) {
   if (l < 1e-5f) return v;
   const glm::vec3 u = fl / l;
   return u * glm::dot(v, u);
+}
+
+// The global planner keeps this much more than the body's radius from the static geometry (0.3 m
+// for the default 0.2 m body, the planner's own default).
+constexpr float kPlannerMargin = 0.1f;  // m
+// The owner of a walker destination the global planner put in (a route point's is -1, a detour
+// point's the obstacle's index).
+constexpr int32_t kPlannerPoint = -2;
+
+// Navigation meshes built on this thread, shared by the actors that ask for the same one (every
+// actor of a scene builds it at frame 0: hundreds of identical builds in a SteerSuite crowd). Per
+// thread because a planner's queries are not thread-safe; an entry is reused only for the same
+// parameters and the same obstacles, so a shared mesh is the one the actor would have built.
+struct PlannerCacheEntry {
+  GlobalPlannerParams params;
+  std::vector<NavObstacle> obstacles;
+  std::weak_ptr<const GlobalPlanner> planner;
+};
+bool sameParams(const GlobalPlannerParams& a, const GlobalPlannerParams& b) {
+  return a.agentRadius == b.agentRadius && a.agentHeight == b.agentHeight && a.maxClimb == b.maxClimb &&
+         a.cellSize == b.cellSize && a.cellHeight == b.cellHeight && a.margin == b.margin && a.useBounds == b.useBounds &&
+         a.boundsMin == b.boundsMin && a.boundsMax == b.boundsMax && a.minObstacleHeight == b.minObstacleHeight &&
+         a.includeOccluding == b.includeOccluding;
+}
+bool sameObstacles(const std::vector<NavObstacle>& a, const std::vector<NavObstacle>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].id != b[i].id || a[i].vertices != b[i].vertices || a[i].indices != b[i].indices) return false;
+  return true;
+}
+std::shared_ptr<const GlobalPlanner> sharedPlanner(std::vector<NavObstacle> obstacles, const GlobalPlannerParams& gp) {
+  thread_local std::vector<PlannerCacheEntry> cache;
+  std::erase_if(cache, [](const PlannerCacheEntry& e) { return e.planner.expired(); });
+  for (const PlannerCacheEntry& e : cache)
+    if (sameParams(e.params, gp) && sameObstacles(e.obstacles, obstacles))
+      if (auto p = e.planner.lock()) return p;
+  auto p = std::make_shared<const GlobalPlanner>(GlobalPlanner::build(obstacles, gp));
+  cache.push_back(PlannerCacheEntry{gp, std::move(obstacles), p});
+  return p;
 }
 
 }  // namespace
@@ -729,6 +771,7 @@ void NavigationAgent::walkAround(Threat& t, const Params& p) {
   }
   if (pts.empty()) return;
   setRoute(pts, own);
+  replanAfterDetour();
   t.action = 1;
   if (!(t.announced & 1)) {
     t.announced |= 1;
@@ -861,6 +904,21 @@ bool NavigationAgent::passed(const Threat& t, const Params& p) const {
   return false;
 }
 
+// Stopped for an obstacle that now stands still as well (two walkers stopped for each other):
+// whether to go first (see the header comment).
+bool NavigationAgent::resumeFirst(Threat& t, const PhysicalObject& o, const FrameContext& ctx) {
+  const float now = static_cast<float>(ctx.time);
+  if (glm::length(xz(seenVelocity(o))) >= kStillSpeed) {
+    t.still = -1;
+    return false;
+  }
+  if (t.still < 0) t.still = now;
+  const glm::vec3 f = *o.orientation.ptr() * glm::vec3(0, 0, 1);
+  const uint32_t self = actor_.body().index();
+  if (goesFirst(walker_.body().p, heading(), objectFootprint(o).centre, xz(f), self < o.index())) return true;
+  return now - t.still >= kYieldWait;
+}
+
 void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
   for (size_t i = 0; i < threats_.size();) {
     Threat& t = threats_[i];
@@ -872,8 +930,13 @@ void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
       if (stoppedFor_ == o) resumeWalk();
       continue;
     }
-    // The walking agents track what was passed on to them: TTC from the current motions.
     const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
+    if (t.action == 3 && stoppedFor_ == t.object && !walker_.walking() && resumeFirst(t, o, ctx)) {
+      resumeWalk();
+      t.still = -1;
+      t.action = 0;  // judged again from here like any obstacle (a still one in the path is walked round)
+    }
+    // The walking agents track what was passed on to them: TTC from the current motions.
     const Footprint fp = objectFootprint(o);
     const glm::vec2 r = fp.centre - walker_.body().p;
     const glm::vec2 v = xz(seenVelocity(o)) - heading() * walkSpeed();
@@ -890,6 +953,71 @@ void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
   }
 }
 
+// The navigation mesh for this actor: the floor eroded by its body radius plus kPlannerMargin, over
+// the static obstacles' bounds and the planner's margin beyond them - widened, when they lie
+// outside, to take in every actor's place and this actor's route (a route off the mesh could not
+// be planned, and the reactive agents leave the static geometry to the planner). Nothing static:
+// no planner.
+std::shared_ptr<const GlobalPlanner> NavigationAgent::buildPlanner(const Params& p) const {
+  GlobalPlannerParams gp;
+  gp.agentRadius = std::clamp(p.bodyRadius + kPlannerMargin, 0.05f, 5.0f);
+  std::vector<NavObstacle> obstacles = GlobalPlanner::staticObstacles(world_, gp);
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  for (const NavObstacle& o : obstacles)
+    for (const glm::vec3& v : o.vertices) {
+      lo = glm::min(lo, xz(v));
+      hi = glm::max(hi, xz(v));
+    }
+  if (!(lo.x <= hi.x)) return nullptr;
+  lo -= glm::vec2(gp.margin);
+  hi += glm::vec2(gp.margin);
+  std::vector<glm::vec2> places(walker_.destinations().begin(), walker_.destinations().end());
+  places.insert(places.end(), sceneRoute_.begin(), sceneRoute_.end());
+  places.push_back(walker_.body().p);
+  for (const PhysicalObject* o : world_.all())
+    if (*o->person.ptr()) places.push_back(xz(*o->position.ptr()));
+  bool inside = true;
+  for (const glm::vec2& q : places)
+    inside = inside && q.x > lo.x + 0.5f && q.y > lo.y + 0.5f && q.x < hi.x - 0.5f && q.y < hi.y - 0.5f;
+  if (!inside) {
+    for (const glm::vec2& q : places) {
+      lo = glm::min(lo, q - glm::vec2(gp.margin));
+      hi = glm::max(hi, q + glm::vec2(gp.margin));
+    }
+    gp.useBounds = true;
+    gp.boundsMin = lo;
+    gp.boundsMax = hi;
+  }
+  return sharedPlanner(std::move(obstacles), gp);
+}
+
+// After a detour round a moving obstacle, the planned way on is planned again from the detour's
+// last point: the planner's points from before it may now lie behind the actor, across a wall.
+void NavigationAgent::replanAfterDetour() {
+  if (!planner_) return;
+  const auto& d = walker_.destinations();
+  size_t last = d.size();
+  for (size_t i = 0; i < d.size(); ++i)
+    if (owners_[i] >= 0) last = i;
+  if (last == d.size()) return;
+  std::vector<glm::vec2> pts(d.begin(), d.begin() + static_cast<long>(last) + 1);
+  std::vector<int32_t> own(owners_.begin(), owners_.begin() + static_cast<long>(last) + 1);
+  glm::vec2 from = d[last];
+  for (size_t i = last + 1; i < d.size(); ++i) {
+    if (owners_[i] == kPlannerPoint) continue;
+    const PlannedPath pp = planner_->findPath(from, d[i]);
+    if (pp.reached)
+      for (size_t k = 1; k + 1 < pp.waypoints.size(); ++k) {
+        pts.push_back(pp.waypoints[k]);
+        own.push_back(kPlannerPoint);
+      }
+    pts.push_back(d[i]);
+    own.push_back(owners_[i]);
+    from = d[i];
+  }
+  setRoute(pts, own);
+}
+
 void NavigationAgent::planRoute() {
   if (!planner_) return;
   std::vector<glm::vec2> pts;
@@ -902,7 +1030,7 @@ void NavigationAgent::planRoute() {
     if (pp.reached)
       for (size_t k = 1; k + 1 < pp.waypoints.size(); ++k) {
         pts.push_back(pp.waypoints[k]);
-        own.push_back(-1);
+        own.push_back(kPlannerPoint);
       }
     pts.push_back(d[i]);
     own.push_back(-1);
@@ -918,7 +1046,7 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
     planner_.reset();
     if (num(&actor_.walking().comm("planner")) != 0) {
       try {
-        planner_ = std::make_shared<const GlobalPlanner>(GlobalPlanner::fromWorld(world_));
+        planner_ = buildPlanner(p);
       } catch (const Error&) {
         planner_.reset();  // no mesh: the reactive agents alone (the route is unchanged)
       }

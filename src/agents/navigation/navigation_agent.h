@@ -27,7 +27,10 @@
 //    the raised speed before its front arrives: speed modifier and transform extent raised
 //    (`speed_up_for`) until the obstacle has passed; else carry on until TTC falls below
 //    walking.stop_ttc, then stop (`stop_for`) and start again (`resume`) when the obstacle has
-//    crossed the path or its TTC is negative;
+//    crossed the path or its TTC is negative. An obstacle that stands still while the actor stands
+//    stopped for it (two walkers stopped for each other never see the other pass) is decided by
+//    priority (obstacle_avoidance.h goesFirst: the one nearer the crossing of their facing lines
+//    goes, a tie to the lower object index); the other waits for it to pass, or kYieldWait at most;
 //  * gaze while navigating (6.4.3): a monitor request for an obstacle when it is first passed on
 //    (minimum distance 0.5 m, so the look ends as it is passed), an immediate gaze when stopping for
 //    it, a purge of its requests as the crossing of a step over starts (and a gaze ahead along the
@@ -99,6 +102,7 @@ class NavigationAgent final : public Agent {
     int32_t announced = 0;  // bit 0 walk_around, 1 speed_up_for, 2 stop_for reported
     float reported = 0;     // s, scene time of its last collision_predicted event
     int32_t stepping = 0;   // step over (6.4.1): 0 not decided, 1 stepping over, 2 not (walk round)
+    float still = -1;       // s, scene time since which it has stood still while the actor stood stopped for it (-1 not)
   };
   // The fixation the collision detector is timing (private state).
   struct Fixation {
@@ -142,10 +146,13 @@ class NavigationAgent final : public Agent {
   const StepOverPlanner& stepper() const { return *reinterpret_cast<const StepOverPlanner*>(stepBuf_); }
   void newStepper();
   void planRoute();  // intermediate destinations from the global planner, when it is on
+  std::shared_ptr<const GlobalPlanner> buildPlanner(const Params& p) const;
+  void replanAfterDetour();
   void stopFor(Threat& t);
   void resumeWalk();
   void updateThreats(const Params& p, const FrameContext& ctx);
   bool passed(const Threat& t, const Params& p) const;
+  bool resumeFirst(Threat& t, const PhysicalObject& o, const FrameContext& ctx);
   void event(EventType type, int32_t object, double value = NAN);
   void sendRequest(AttentionRequest::Kind kind, int32_t object, bool glance);
   void publish(const WalkFrame& f, const FrameContext& ctx);
@@ -191,7 +198,7 @@ class NavigationAgent final : public Agent {
 
   // Private state (snapshot).
   WalkGenerator walker_;
-  std::vector<int32_t> owners_;          // per walker destination: -1 a route point, else the obstacle of a detour
+  std::vector<int32_t> owners_;          // per walker destination: -1 a route point, -2 the planner's, else the obstacle of a detour
   std::vector<glm::vec2> savedRoute_;    // the route while stopped
   std::vector<int32_t> savedOwners_;
   std::vector<WalkRequest> requests_;    // received since the last frame

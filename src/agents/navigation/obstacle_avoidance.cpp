@@ -62,6 +62,23 @@ Approach closestApproach(glm::vec2 r, glm::vec2 v) {
   return a;
 }
 
+bool goesFirst(glm::vec2 me, glm::vec2 f1, glm::vec2 other, glm::vec2 f2, bool meFirstOnTie) {
+  auto cross = [](glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; };
+  const float l1 = glm::length(f1), l2 = glm::length(f2);
+  if (l1 < 1e-6f || l2 < 1e-6f) return true;
+  f1 /= l1;
+  f2 /= l2;
+  const float sine = cross(f1, f2);
+  if (std::fabs(sine) < 0.2f) return true;
+  // me + s1 f1 = other + s2 f2: each one's distance to the crossing point along its facing.
+  const glm::vec2 d = other - me;
+  const float s1 = cross(d, f2) / sine, s2 = cross(d, f1) / sine;
+  if (s1 < 0 || s2 < 0) return true;
+  if (s1 < s2 - kPriorityTie) return true;
+  if (s2 < s1 - kPriorityTie) return false;
+  return meFirstOnTie;
+}
+
 Detour detourPoints(glm::vec2 actor, glm::vec2 forward, const Footprint& o, int side, float bodyRadius, float clearance) {
   const glm::vec2 left = leftOf(forward);
   const float s = side >= 0 ? 1.0f : -1.0f;

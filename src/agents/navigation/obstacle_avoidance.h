@@ -60,4 +60,14 @@ struct Detour {
 Detour detourPoints(glm::vec2 actor, glm::vec2 forward, const Footprint& obstacleAtMeeting, int side, float bodyRadius,
                     float clearance);
 
+// Two walkers stopped for each other, each waiting for the other to cross its path (the resume
+// rule "start again when it has passed" can then never fire): which one goes first. The one nearer
+// the point where their facing lines cross has priority (it would have reached it first); the
+// other waits for it to pass. Distances within kPriorityTie of each other are a tie, decided by
+// `meFirstOnTie` (the two sides must pass opposite values, e.g. the lower object index first).
+// Lines crossing behind either walker, or nearly parallel ones (sine below 0.2), do not meet ahead
+// of both: the actor goes (round the other, as round any still obstacle).
+constexpr float kPriorityTie = 0.1f;  // m
+bool goesFirst(glm::vec2 me, glm::vec2 myForward, glm::vec2 other, glm::vec2 otherForward, bool meFirstOnTie);
+
 }  // namespace gp
