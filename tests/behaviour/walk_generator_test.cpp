@@ -80,12 +80,11 @@ std::shared_ptr<const WalkCycle> cycleOf(const walktest::WalkFile& wf) {
 }
 
 // Along a straight line: steps alternate, the planted foot stays put, the speed is the clip's own,
-// the footfalls land where planned and the root does not jump when the planted foot changes.
-// 12_03 is held to looser root-jump and line limits: its cycle does not close (the right foot's
-// last and first samples differ by 5 cm sideways and 7 cm in height) and the body follows the
-// planted foot through it - 103 mm jump and 9.4 cm off the line since the foot's yaw also weighs
-// the ankle-to-ball direction (209 mm and 15.5 cm from the ankle's axes alone, whose estimate
-// jumped 0.4 rad at toe-off); the 1 cm goal is still missed (docs/walking.md).
+// the footfalls land where planned and the root never jumps more than 1 cm between frames when the
+// planted foot changes (issue 6), on every walk. Before the cycle was closed against its own
+// continuation in foot space, its foot tracks smoothed and the velocity change at a footfall eased
+// out, 12_03 jumped 103 mm (its retargeted thigh and ankle swap twist in one sample at a footfall,
+// which the joint-space closure carried into the feet) and 02_02 13 mm (jittery toes).
 TEST(WalkGenerator, StraightLineOnEveryWalk) {
   int tested = 0;
   for (const auto& wf : kWalks) {
@@ -100,10 +99,7 @@ TEST(WalkGenerator, StraightLineOnEveryWalk) {
     ASSERT_GE(r.landedFoot.size(), 6u);
     for (size_t k = 1; k < r.landedFoot.size(); ++k) EXPECT_NE(r.landedFoot[k], r.landedFoot[k - 1]);
     EXPECT_LT(maxStanceDrift(r), 0.02f);
-    const bool openCycle = std::string(wf.name) == "12_03";  // known shortfall, see above
-    // 02_02 (skating feet) measures 1.3 cm: a known shortfall of the 1 cm goal, held at 1.5 cm.
-    const float jumpLimit = std::string(wf.name) == "02_02" ? 0.015f : openCycle ? 0.12f : 0.01f;
-    EXPECT_LT(maxRootJumpAtSwitch(r), jumpLimit);
+    EXPECT_LT(maxRootJumpAtSwitch(r), 0.01f);
     for (size_t k = 0; k < r.planned.size(); ++k)
       EXPECT_LT(glm::length(r.planned[k] - glm::vec2(r.landedAt[k].x, r.landedAt[k].z)), 0.03f) << "footfall " << k;
     const size_t i0 = 60;  // after the first second
@@ -111,7 +107,7 @@ TEST(WalkGenerator, StraightLineOnEveryWalk) {
                         (static_cast<float>(r.frames.size() - 1 - i0) / 60.0f);
     EXPECT_NEAR(speed, cyc->clipSpeed(), 0.15f * cyc->clipSpeed());
     // It stays on the line.
-    for (const auto& f : r.frames) ASSERT_LT(std::fabs(f.root.translation.x), openCycle ? 0.11f : 0.1f);
+    for (const auto& f : r.frames) ASSERT_LT(std::fabs(f.root.translation.x), 0.1f);
     for (const auto& f : r.frames) ASSERT_TRUE(f.pose.finite());
   }
   if (tested < 2) GTEST_SKIP() << "GEPPETTO_SHARED/mocap is absent (only the project's walk was tested)";

@@ -19,6 +19,7 @@ FootFrame footFrame(const std::vector<RigidTransform>& fk, int ankle, int toe, f
   FootFrame f;
   f.ankle = fk[static_cast<size_t>(ankle)].translation;
   f.toe = fk[static_cast<size_t>(toe)].translation;
+  f.rotation = fk[static_cast<size_t>(ankle)].rotation;
   // Three estimates of the heading, each weighted by how level it is: the ankle's forward (z) axis
   // (degrades as the foot pitches at heel strike and toe-off), its sideways (x) axis, whose
   // (cos y, 0, -sin y) turned a quarter gives (sin y, cos y) (degrades as the foot rolls), and the

@@ -18,6 +18,7 @@ struct FootFrame {
   float yaw = 0.0f;      // radians, heading of the foot (forward and sideways axes and the ankle-to-
                          // ball direction, each weighted by how level it is)
   float sole = 0.0f;     // metres, estimated height of the sole's lowest point (root-space y)
+  glm::quat rotation{1, 0, 0, 0};  // the ankle joint's root-space rotation (the foot's orientation)
   PlanarFrame planar() const { return {{toe.x, toe.z}, yaw}; }
 };
 

@@ -9,10 +9,47 @@ namespace gp {
 
 WalkCycle WalkCycle::fromClip(const MotionClip& clip, const WalkCycleOptions& o, const std::string& name) {
   const StraightenedWalk w = StraightenedWalk::fromClip(clip, o.straighten);
-  return fromStraightened(w, detectFootfalls(w, o.ground), name);
+  return fromStraightened(w, detectFootfalls(w, o.ground), name, o.footSmoothing);
 }
 
-WalkCycle WalkCycle::fromStraightened(const StraightenedWalk& w, const FootfallResult& ff, const std::string& name) {
+// A raised-cosine window of half-width hw samples, run cyclically (the tracks are closed); yaw is
+// averaged as offsets from the centre sample so the wrap at +-pi does not matter.
+void WalkCycle::smoothFeet(WalkCycle& c, int hw) {
+  if (hw <= 0) return;
+  std::vector<float> kernel(static_cast<size_t>(2 * hw + 1));
+  float ksum = 0;
+  for (int i = -hw; i <= hw; ++i) {
+    const float x = static_cast<float>(i) / (static_cast<float>(hw) + 1.0f);
+    kernel[static_cast<size_t>(i + hw)] = 0.5f + 0.5f * std::cos(3.14159265f * x);
+    ksum += kernel[static_cast<size_t>(i + hw)];
+  }
+  for (auto& kk : kernel) kk /= ksum;
+  for (int ft = 0; ft < 2; ++ft) {
+    const std::vector<FootFrame> src = c.feet_[ft];
+    const int n = static_cast<int>(src.size());
+    for (int k = 0; k < n; ++k) {
+      FootFrame f = src[static_cast<size_t>(k)];
+      glm::vec3 an{0.0f}, to{0.0f};
+      float so = 0, yw = 0;
+      for (int i = -hw; i <= hw; ++i) {
+        const FootFrame& g = src[static_cast<size_t>(((k + i) % n + n) % n)];
+        const float wk = kernel[static_cast<size_t>(i + hw)];
+        an += wk * g.ankle;
+        to += wk * g.toe;
+        so += wk * g.sole;
+        yw += wk * wrapAngle(g.yaw - f.yaw);
+      }
+      f.ankle = an;
+      f.toe = to;
+      f.sole = so;
+      f.yaw = wrapAngle(f.yaw + yw);
+      c.feet_[ft][static_cast<size_t>(k)] = f;
+    }
+  }
+}
+
+WalkCycle WalkCycle::fromStraightened(const StraightenedWalk& w, const FootfallResult& ff, const std::string& name,
+                                      float footSmoothing) {
   const auto& f = ff.footfalls;
   if (f.size() < 3)
     throw Error(name + ": only " + std::to_string(f.size()) + " footfalls found; a walk cycle needs at least three");
@@ -34,33 +71,65 @@ WalkCycle WalkCycle::fromStraightened(const StraightenedWalk& w, const FootfallR
   c.first_ = f[best].foot;
   c.leg_ = w.legLength();
   c.clipSpeed_ = w.pathSpeed(f0, f2);
-  // Close the loop: spread the difference between the last and first pose linearly over the cycle.
+  // Close the loop: spread the difference between the first sample and the cycle's continuation
+  // past its last sample linearly over the cycle. The continuation is extrapolated from the last
+  // two samples rather than read at the next footfall: a footfall is where something changes, and
+  // a capture's joints may change configuration there in one sample (12_03's retargeted thigh and
+  // ankle swap 0.8-1.9 rad of twist between two samples, the foot barely moving) - closing against
+  // that sample left the cycle's last and first samples 5 cm and 0.5 rad apart at the planted foot.
+  auto extrapolate = [](const glm::quat& q1, const glm::quat& q0) {  // one more step of q0 -> q1
+    glm::quat step = q1 * glm::inverse(q0);
+    if (step.w < 0) step = -step;
+    return glm::normalize(step * q1);
+  };
+  auto spread = [](const glm::quat& target, const glm::quat& end, float u, const glm::quat& q) {
+    glm::quat d = target * glm::inverse(end);
+    if (d.w < 0) d = -d;
+    return glm::normalize(glm::slerp(glm::quat(1, 0, 0, 0), d, u) * q);
+  };
   const Pose& a = w.pose(f0);
-  const Pose& b = w.pose(f2);
+  const Pose& b1 = w.pose(f2 - 1);
+  const Pose& b0 = w.pose(std::max(f0, f2 - 2));
   c.poses_.resize(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
     const float u = static_cast<float>(k) / static_cast<float>(n);
     Pose p = w.pose(f0 + k);
     for (int j = 0; j < p.size(); ++j) {
       const size_t J = static_cast<size_t>(j);
-      p.translation[J] += u * (a.translation[J] - b.translation[J]);
-      glm::quat d = a.rotation[J] * glm::inverse(b.rotation[J]);
-      if (d.w < 0) d = -d;
-      p.rotation[J] = glm::normalize(glm::slerp(glm::quat(1, 0, 0, 0), d, u) * p.rotation[J]);
+      const glm::vec3 end = 2.0f * b1.translation[J] - b0.translation[J];
+      p.translation[J] += u * (a.translation[J] - end);
+      p.rotation[J] = spread(a.rotation[J], extrapolate(b1.rotation[J], b0.rotation[J]), u, p.rotation[J]);
     }
     c.poses_[static_cast<size_t>(k)] = std::move(p);
   }
-  float ankleRest = 0, toeRest = 0;
-  restFootHeights(c.skeleton_, ankleRest, toeRest);
-  const int ankle[2] = {c.skeleton_.joint(Role::LeftFoot), c.skeleton_.joint(Role::RightFoot)};
-  const int toe[2] = {c.skeleton_.joint(Role::LeftToe), c.skeleton_.joint(Role::RightToe)};
-  for (int ft = 0; ft < 2; ++ft) c.feet_[ft].resize(static_cast<size_t>(n));
-  double floorSum = 0;
-  for (int k = 0; k < n; ++k) {
-    const auto jp = forwardKinematics(c.skeleton_, c.poses_[static_cast<size_t>(k)]);
-    for (int ft = 0; ft < 2; ++ft) c.feet_[ft][static_cast<size_t>(k)] = footFrame(jp, ankle[ft], toe[ft], ankleRest, toeRest);
-    floorSum += c.feet_[c.plantedAt(static_cast<float>(k) * c.dt_)][static_cast<size_t>(k)].sole;
+  // The feet are closed the same way in foot space (root-space positions, yaw, sole height and
+  // orientation of each foot), from the unclosed straightened feet: the generator's legs reach
+  // them by IK, so a joint-space closure that bends a leg (spreading a twist that the thigh and
+  // ankle share differently at the two ends) does not move the feet.
+  for (int ft = 0; ft < 2; ++ft) {
+    const FootFrame& fa = w.foot(ft, f0);
+    const FootFrame& e1 = w.foot(ft, f2 - 1);
+    const FootFrame& e0 = w.foot(ft, std::max(f0, f2 - 2));
+    const glm::vec3 dAnkle = fa.ankle - (2.0f * e1.ankle - e0.ankle), dToe = fa.toe - (2.0f * e1.toe - e0.toe);
+    const float dYaw = wrapAngle(fa.yaw - wrapAngle(e1.yaw + wrapAngle(e1.yaw - e0.yaw)));
+    const float dSole = fa.sole - (2.0f * e1.sole - e0.sole);
+    const glm::quat endRot = extrapolate(e1.rotation, e0.rotation);
+    c.feet_[ft].resize(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      const float u = static_cast<float>(k) / static_cast<float>(n);
+      FootFrame f = w.foot(ft, f0 + k);
+      f.ankle += u * dAnkle;
+      f.toe += u * dToe;
+      f.yaw = wrapAngle(f.yaw + u * dYaw);
+      f.sole += u * dSole;
+      f.rotation = spread(fa.rotation, endRot, u, f.rotation);
+      c.feet_[ft][static_cast<size_t>(k)] = f;
+    }
   }
+  const float sm = std::isfinite(footSmoothing) ? std::clamp(footSmoothing, 0.0f, 0.1f) : 0.025f;
+  smoothFeet(c, std::min(static_cast<int>(std::lround(sm / c.dt_)), n / 4));
+  double floorSum = 0;
+  for (int k = 0; k < n; ++k) floorSum += c.feet_[c.plantedAt(static_cast<float>(k) * c.dt_)][static_cast<size_t>(k)].sole;
   c.floor_ = static_cast<float>(floorSum / n);
   for (int ft = 0; ft < 2; ++ft) {
     auto& cum = c.cum_[ft];
@@ -143,6 +212,7 @@ FootFrame WalkCycle::foot(int foot, float phase) const {
   r.toe = glm::mix(a.toe, b.toe, u);
   r.sole = a.sole + u * (b.sole - a.sole);
   r.yaw = wrapAngle(a.yaw + u * wrapAngle(b.yaw - a.yaw));
+  r.rotation = glm::normalize(glm::mix(a.rotation, glm::dot(a.rotation, b.rotation) < 0 ? -b.rotation : b.rotation, u));
   return r;
 }
 

@@ -11,6 +11,11 @@ namespace gp {
 struct WalkCycleOptions {
   StraightenOptions straighten;  // start time, sampling, heading window
   GroundParams ground{0.0f};     // legLength 0 = the clip's
+  // Half-width of the raised-cosine filter run (cyclically) over the cycle's foot tracks, seconds;
+  // 0..0.1, default 0.025. The planted foot's track moves the body: a capture's sample-to-sample
+  // jitter in it (02_02's toes: a few mm per sample) would shake the body, most visibly at a
+  // footfall, where the track that moves it changes.
+  float footSmoothing = 0.025f;
 };
 
 class WalkCycle {
@@ -18,7 +23,8 @@ class WalkCycle {
   // Straightens `clip`, detects its footfalls and cuts the complete cycle nearest the middle of the
   // clip. Throws gp::Error (naming `name`) when fewer than three footfalls are found.
   static WalkCycle fromClip(const MotionClip& clip, const WalkCycleOptions& o = {}, const std::string& name = "walk clip");
-  static WalkCycle fromStraightened(const StraightenedWalk& w, const FootfallResult& f, const std::string& name = "walk clip");
+  static WalkCycle fromStraightened(const StraightenedWalk& w, const FootfallResult& f, const std::string& name = "walk clip",
+                                    float footSmoothing = 0.025f);
 
   const Skeleton& skeleton() const { return skeleton_; }
   float period() const { return period_; }          // seconds, one cycle (two steps)
@@ -52,6 +58,7 @@ class WalkCycle {
 
  private:
   float wrap(float phase) const;
+  static void smoothFeet(WalkCycle& c, int halfWidth);  // halfWidth in samples
   Skeleton skeleton_;
   std::vector<Pose> poses_;
   std::vector<FootFrame> feet_[2];

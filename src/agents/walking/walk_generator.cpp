@@ -11,11 +11,15 @@ namespace gp {
 namespace {
 bool finite2(glm::vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 constexpr float kClosingTolerance = 0.02f;  // m, a body this near the curve's end stands without a closing step
+constexpr float kRateStep = 1.0f / 60.0f;   // cycle s, the interval over which the body's velocity at a footfall is taken
 }  // namespace
 
 WalkGenerator::WalkGenerator(std::shared_ptr<const WalkCycle> cycle, WalkGeneratorParams p)
     : cycle_(std::move(cycle)), params_(p) {
   if (!cycle_) throw Error("walk generator: no walk cycle");
+  toeJoint_[0] = cycle_->skeleton().joint(Role::LeftToe);
+  toeJoint_[1] = cycle_->skeleton().joint(Role::RightToe);
+  if (toeJoint_[0] < 0 || toeJoint_[1] < 0) throw Error("walk generator: the walk cycle's skeleton has no toe roles");
   spline_.setParams(params_.spline);
   start({});
 }
@@ -34,6 +38,8 @@ void WalkGenerator::start(const PlanarFrame& body) {
   centreYaw_ = b.yaw;
   pending_.clear();
   target_ = anchor_;
+  handV_ = glm::vec2(0.0f);
+  handW_ = 0.0f;
   rebuild();
 }
 
@@ -77,15 +83,17 @@ PlanarFrame WalkGenerator::warped(int foot, float ph, const Offset& o) const {
   return {l.p + o.p, wrapAngle(l.yaw + o.yaw)};
 }
 
-void WalkGenerator::weights(float& wOld, float& wNew) const {
+void WalkGenerator::weights(float el, float& wOld, float& wNew) const {
   wOld = 1.0f;
   wNew = 0.0f;
   if (!walking_) return;
   const int b = 1 - planted_;
-  float ds = cycle_->toePath(b, stepStart_, phase());
-  float de = cycle_->toePath(b, phase(), stepStart_ + duration_);
+  el = std::clamp(el, 0.0f, duration_);
+  const float ph = stepStart_ + el;
+  float ds = cycle_->toePath(b, stepStart_, ph);
+  float de = cycle_->toePath(b, ph, stepStart_ + duration_);
   if (ds + de < 1e-6f) {  // a foot that does not move: fall back to time
-    ds = elapsed_ / std::max(duration_, 1e-6f);
+    ds = el / std::max(duration_, 1e-6f);
     de = 1.0f - ds;
   }
   if (ds < de) {
@@ -97,9 +105,9 @@ void WalkGenerator::weights(float& wOld, float& wNew) const {
   }
 }
 
-WalkGenerator::Offset WalkGenerator::offset(int foot) const {
+WalkGenerator::Offset WalkGenerator::offset(int foot, float el) const {
   float wo, wn;
-  weights(wo, wn);
+  weights(el, wo, wn);
   return {start_[foot].p * wo + end_[foot].p * wn, start_[foot].yaw * wo + end_[foot].yaw * wn};
 }
 
@@ -164,6 +172,9 @@ void WalkGenerator::plan() {
 void WalkGenerator::land() {
   const int a = planted_, b = 1 - a;
   const float ph = stepStart_ + duration_;
+  // The body's velocity (and yaw rate) just before the footfall, from the old planted foot.
+  const float dl = std::min(kRateStep, 0.5f * duration_);
+  const PlanarFrame a1 = plantedBody(duration_), a0 = plantedBody(duration_ - dl);
   anchor_ = anchor_ * warped(a, ph, end_[a]).inverse() * warped(b, ph, end_[b]);
   planted_ = b;
   float s = std::fmod(ph, cycle_->period());
@@ -173,11 +184,41 @@ void WalkGenerator::land() {
   elapsed_ = 0.0f;
   start_[0] = end_[0];
   start_[1] = end_[1];
+  // ... and just after it, from the new one: their difference is eased out after the footfall.
+  const float dn = std::min(kRateStep, 0.5f * duration_);
+  const PlanarFrame b0 = plantedBody(0.0f), b1 = plantedBody(dn);
+  handV_ = (a1.p - a0.p) / dl - (b1.p - b0.p) / dn;
+  handW_ = wrapAngle(a1.yaw - a0.yaw) / dl - wrapAngle(b1.yaw - b0.yaw) / dn;
+  // A change beyond a walk's (a foot teleported by a degenerate clip) is not carried on.
+  if (!finite2(handV_) || glm::length(handV_) > 5.0f) handV_ = glm::vec2(0.0f);
+  if (!std::isfinite(handW_) || std::fabs(handW_) > 10.0f) handW_ = 0.0f;
+}
+
+PlanarFrame WalkGenerator::plantedBody(float el) const {
+  const int a = planted_;
+  return anchor_ * warped(a, stepStart_ + std::clamp(el, 0.0f, duration_), offset(a, el)).inverse();
+}
+
+PlanarFrame WalkGenerator::bodyAt(const Offset o[2], PlanarFrame* planted) const {
+  const int a = planted_;
+  PlanarFrame bd = anchor_ * warped(a, phase(), o[a]).inverse();
+  if (planted) *planted = bd;
+  const float h = std::min(std::clamp(std::isfinite(params_.handOver) ? params_.handOver : 0.0f, 0.0f, 0.2f), 0.25f * duration_);
+  const float el = std::clamp(elapsed_, 0.0f, duration_);
+  if (!walking_ || h <= 0.0f || el >= h) return bd;
+  // The change of velocity at the footfall, eased out: c(el) = w(el) el dv with w from 1 to 0
+  // (smoothstep), so c and its rate are dv at the footfall and 0 at h - the body's velocity is
+  // continuous at both ends and it ends on the new planted foot's body.
+  const float x = el / h;
+  const float w = 1.0f - x * x * (3.0f - 2.0f * x);
+  bd.p += w * el * handV_;
+  bd.yaw = wrapAngle(bd.yaw + w * el * handW_);
+  return bd;
 }
 
 PlanarFrame WalkGenerator::body() const {
-  const int a = planted_;
-  return anchor_ * warped(a, phase(), offset(a)).inverse();
+  const Offset o[2] = {offset(0), offset(1)};
+  return bodyAt(o);
 }
 
 void WalkGenerator::advance(float dt, WalkFrame& out) {
@@ -211,31 +252,39 @@ void WalkGenerator::frame(WalkFrame& out) const {
   const float ph = phase();
   const int a = planted_, b = 1 - a;
   const Offset o[2] = {offset(0), offset(1)};
-  const PlanarFrame bd = anchor_ * warped(a, ph, o[a]).inverse();
+  PlanarFrame still;  // the body the planted foot gives, without the hand-over's easing
+  const PlanarFrame bd = bodyAt(o, &still);
+  // The planted foot stays still in the world while the body eases after a footfall: its target
+  // is moved by the easing's inverse (the legs take up the few millimetres).
+  const PlanarFrame keep = bd.inverse() * still;
   out.root.rotation = glm::angleAxis(bd.yaw, glm::vec3(0, 1, 0));
   out.root.translation = glm::vec3(bd.p.x, -cycle_->floorY(), bd.p.y);
   out.planted = a;
   out.walking = walking_ != 0;
   cycle_->pose(ph, out.pose);
-  const auto fk = forwardKinematics(s, out.pose);
+  // The legs reach the cycle's foot tracks (closed in foot space, see WalkCycle), warped.
   const float floor = cycle_->floorY();
   const bool lift = walking_ && (transforms_.extentHeight != 1.0f || transforms_.peak >= 0.0f);
   for (int f = 0; f < 2; ++f) {
-    const int ankle = s.joint(f == 0 ? Role::LeftFoot : Role::RightFoot);
-    const int toe = s.joint(f == 0 ? Role::LeftToe : Role::RightToe);
-    const glm::vec3 a0 = fk[static_cast<size_t>(ankle)].translation, t0 = fk[static_cast<size_t>(toe)].translation;
+    const FootFrame ft = cycle_->foot(f, ph);
     float dy = 0.0f;
     if (lift && f == b) {
       const float u = std::clamp(elapsed_ / std::max(duration_, 1e-6f), 0.0f, 1.0f);
-      const float h = std::max(0.0f, cycle_->foot(b, ph).sole - floor);
+      const float h = std::max(0.0f, ft.sole - floor);
       const float us = shiftPeakFraction(u, cycle_->naturalPeak(b), transforms_.peak);
       dy = extendHeight(cycle_->foot(b, stepStart_ + us * duration_).sole - floor, transforms_.extentHeight) - h;
     }
-    const glm::quat r = glm::angleAxis(o[f].yaw, glm::vec3(0, 1, 0));
-    const glm::vec3 toeT = t0 + glm::vec3(o[f].p.x, dy, o[f].p.y);
-    const glm::vec3 ankleT = toeT + r * (a0 - t0);
-    solveLimb(s, out.pose, f == 0 ? Limb::LeftLeg : Limb::RightLeg, ankleT, std::nullopt,
-              glm::normalize(r * fk[static_cast<size_t>(ankle)].rotation));
+    // The ankle goes where the foot, turned to its track's orientation, puts the toe (the point
+    // Ground keeps still) on the warped toe track.
+    glm::quat rot = glm::normalize(glm::angleAxis(o[f].yaw, glm::vec3(0, 1, 0)) * ft.rotation);
+    glm::vec3 toeT = ft.toe + glm::vec3(o[f].p.x, dy, o[f].p.y);
+    if (f == a) {
+      const glm::vec2 k = keep.apply({toeT.x, toeT.z});
+      toeT = {k.x, toeT.y, k.y};
+      rot = glm::normalize(glm::angleAxis(keep.yaw, glm::vec3(0, 1, 0)) * rot);
+    }
+    const glm::vec3 ankleT = toeT - rot * out.pose.translation[static_cast<size_t>(toeJoint_[f])];
+    solveLimb(s, out.pose, f == 0 ? Limb::LeftLeg : Limb::RightLeg, ankleT, std::nullopt, rot);
   }
 }
 
@@ -252,6 +301,8 @@ void WalkGenerator::save(StateWriter& w) const {
   w.pod(centreYaw_);
   w.pod(anchor_);
   w.pod(target_);
+  w.pod(handV_);
+  w.pod(handW_);
   w.pod(start_);
   w.pod(end_);
   w.pod(transforms_);
@@ -276,6 +327,8 @@ void WalkGenerator::load(StateReader& r) {
   r.pod(g.centreYaw_);
   r.pod(g.anchor_);
   r.pod(g.target_);
+  r.pod(g.handV_);
+  r.pod(g.handW_);
   r.pod(g.start_);
   r.pod(g.end_);
   r.pod(g.transforms_);
@@ -291,7 +344,8 @@ void WalkGenerator::load(StateReader& r) {
   vec(g.pending_);
   vec(pts);
   const float fl[] = {g.stepStart_, g.duration_, g.elapsed_, g.targetT_, g.centre_.x, g.centre_.y, g.centreYaw_,
-                      g.anchor_.p.x, g.anchor_.p.y, g.anchor_.yaw, g.target_.p.x, g.target_.p.y, g.target_.yaw};
+                      g.anchor_.p.x, g.anchor_.p.y, g.anchor_.yaw, g.target_.p.x, g.target_.p.y, g.target_.yaw,
+                      g.handV_.x, g.handV_.y, g.handW_};
   for (float v : fl)
     if (!std::isfinite(v)) throw Error("walk generator state: a value is not finite");
   if ((g.planted_ != 0 && g.planted_ != 1) || !(g.duration_ > 0))

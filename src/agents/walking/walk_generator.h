@@ -11,6 +11,11 @@
 //    floor position and yaw. The legs reach the warped feet by two-bone IK.
 //  * Destinations may be added, moved and removed while walking: the curve is rebuilt from the
 //    footfall being stepped to (its direction kept) through the remaining destinations.
+//  * Hand-over: at a footfall the body passes from the old planted foot to the new one at the same
+//    place, but its velocity changes by the difference of the two feet's motions (captured feet
+//    slide against each other in double support). That change is spread over `handOver` cycle
+//    seconds after the footfall: the body goes on at the old foot's velocity and eases into the
+//    new foot's, so it does not jump between frames.
 //  * Arrival: when the curve's end is nearer than a step, the step goes to the end and the actor
 //    stops there (both feet down); a new destination starts it again.
 // All state is in save()/load(); nothing is random; every output is finite.
@@ -28,6 +33,8 @@ namespace gp {
 struct WalkGeneratorParams {
   KochanekBartelsParams spline;  // tension, continuity, bias of the path (defaults 0)
   StepPlannerParams planner;     // Newton tolerance and iterations
+  float handOver = 0.08f;        // cycle seconds after a footfall over which the body eases from the old planted
+                                 // foot's velocity into the new one's; 0..0.2, default 0.08 (at most a quarter step)
 };
 
 struct WalkFrame {
@@ -79,15 +86,20 @@ class WalkGenerator {
   void land();
   void rebuild();
   float phase() const;
-  void weights(float& wOld, float& wNew) const;
-  Offset offset(int foot) const;
+  void weights(float el, float& wOld, float& wNew) const;  // el: cycle seconds into the step
+  Offset offset(int foot, float el) const;
+  Offset offset(int foot) const { return offset(foot, elapsed_); }
+  PlanarFrame plantedBody(float el) const;  // the body the planted foot gives, el into the step
   PlanarFrame warped(int foot, float ph, const Offset& o) const;
+  // The body's floor frame, with the hand-over's easing; `planted`: the one the planted foot gives.
+  PlanarFrame bodyAt(const Offset o[2], PlanarFrame* planted = nullptr) const;
 
   std::shared_ptr<const WalkCycle> cycle_;
   WalkGeneratorParams params_;
   WalkTransforms transforms_;
   KochanekBartelsSpline spline_;
   std::vector<glm::vec2> pending_;
+  int toeJoint_[2] = {-1, -1};
   // State.
   int32_t planted_ = 0, walking_ = 0, arriving_ = 0, passed_ = 0;
   float stepStart_ = 0.0f, duration_ = 0.5f, elapsed_ = 0.0f;  // cycle seconds
@@ -96,6 +108,8 @@ class WalkGenerator {
   float centreYaw_ = 0.0f;                                   // the curve's direction there
   PlanarFrame anchor_;                                       // the planted foot in the world
   PlanarFrame target_;                                       // the swinging foot's footfall
+  glm::vec2 handV_{0.0f};                                    // body velocity change at the last footfall (m per cycle s)
+  float handW_ = 0.0f;                                       // and yaw rate change (rad per cycle s)
   Offset start_[2], end_[2];                                 // per foot: old and new warps
 };
 
