@@ -110,10 +110,31 @@ float KochanekBartelsSpline::nearestSearch(glm::vec2 p, float t0, float t1) cons
   t1 = std::clamp(std::isfinite(t1) ? t1 : m, 0.0f, m);
   if (t1 <= t0) return t0;
   const int n = std::max(8, static_cast<int>((t1 - t0) * 32.0f));
+  auto d2 = [&](float t) {
+    const glm::vec2 d = point(t) - p;
+    return glm::dot(d, d);
+  };
+  // A segment's curve lies in the convex hull of its Bezier points (p_i, p_i + out_i / 3,
+  // p_i+1 - in_i+1 / 3, p_i+1), so a segment whose hull's bounding box is farther than the best
+  // sample so far cannot hold a nearer one and its samples are skipped: the same samples win as
+  // with every one taken (squared distances order as distances do), at a fraction of the cost.
+  const size_t segs = pts_.size() - 1;
   float best = t0, bd = 1e30f;
+  size_t seg = segs;  // the segment whose box was last tested
+  bool skip = false;
   for (int i = 0; i <= n; ++i) {
     const float t = t0 + (t1 - t0) * static_cast<float>(i) / static_cast<float>(n);
-    const float d = glm::length(point(t) - p);
+    const size_t sg = std::min(static_cast<size_t>(t), segs - 1);
+    if (sg != seg) {
+      seg = sg;
+      const glm::vec2 q[4] = {pts_[sg], pts_[sg] + out_[sg] / 3.0f, pts_[sg + 1] - in_[sg + 1] / 3.0f, pts_[sg + 1]};
+      glm::vec2 lo = q[0], hi = q[0];
+      for (const glm::vec2& c : q) lo = glm::min(lo, c), hi = glm::max(hi, c);
+      const glm::vec2 out = glm::max(glm::max(lo - p, p - hi), glm::vec2(0.0f));
+      skip = glm::dot(out, out) > bd * 1.0001f + 1e-8f;
+    }
+    if (skip) continue;
+    const float d = d2(t);
     if (d < bd) bd = d, best = t;
   }
   float h = (t1 - t0) / static_cast<float>(n);
@@ -121,7 +142,7 @@ float KochanekBartelsSpline::nearestSearch(glm::vec2 p, float t0, float t1) cons
     h *= 0.5f;
     for (float c : {best - h, best + h}) {
       c = std::clamp(c, t0, t1);
-      const float d = glm::length(point(c) - p);
+      const float d = d2(c);
       if (d < bd) bd = d, best = c;
     }
   }

@@ -192,9 +192,11 @@ void WalkCycle::pose(float phase, Pose& out) const {
   out.rotation.resize(a.rotation.size());
   for (size_t k = 0; k < a.rotation.size(); ++k) {
     out.translation[k] = glm::mix(a.translation[k], b.translation[k], u);
-    glm::quat qb = b.rotation[k];
-    if (glm::dot(a.rotation[k], qb) < 0) qb = -qb;
-    out.rotation[k] = glm::normalize(glm::mix(a.rotation[k], qb, u));
+    // Normalised linear interpolation: between samples 1/120 s apart it is slerp to within
+    // rounding, without slerp's acos and sines for every joint of every actor each frame.
+    const glm::quat& qa = a.rotation[k];
+    const glm::quat qb = glm::dot(qa, b.rotation[k]) < 0 ? -b.rotation[k] : b.rotation[k];
+    out.rotation[k] = glm::normalize(qa * (1.0f - u) + qb * u);
   }
 }
 
@@ -212,7 +214,8 @@ FootFrame WalkCycle::foot(int foot, float phase) const {
   r.toe = glm::mix(a.toe, b.toe, u);
   r.sole = a.sole + u * (b.sole - a.sole);
   r.yaw = wrapAngle(a.yaw + u * wrapAngle(b.yaw - a.yaw));
-  r.rotation = glm::normalize(glm::mix(a.rotation, glm::dot(a.rotation, b.rotation) < 0 ? -b.rotation : b.rotation, u));
+  const glm::quat qb = glm::dot(a.rotation, b.rotation) < 0 ? -b.rotation : b.rotation;
+  r.rotation = glm::normalize(a.rotation * (1.0f - u) + qb * u);
   return r;
 }
 

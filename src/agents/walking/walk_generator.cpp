@@ -20,6 +20,15 @@ WalkGenerator::WalkGenerator(std::shared_ptr<const WalkCycle> cycle, WalkGenerat
   toeJoint_[0] = cycle_->skeleton().joint(Role::LeftToe);
   toeJoint_[1] = cycle_->skeleton().joint(Role::RightToe);
   if (toeJoint_[0] < 0 || toeJoint_[1] < 0) throw Error("walk generator: the walk cycle's skeleton has no toe roles");
+  const Skeleton& sk = cycle_->skeleton();
+  legs_[0] = limbChain(sk, Limb::LeftLeg);
+  legs_[1] = limbChain(sk, Limb::RightLeg);
+  std::vector<bool> need(static_cast<size_t>(sk.size()), false);
+  for (const TwoBoneChain& c : legs_)
+    for (int j : {c.upper, c.mid, c.end})
+      for (int k = j; k >= 0; k = sk[k].parent) need[static_cast<size_t>(k)] = true;
+  for (int j = 0; j < sk.size(); ++j)
+    if (need[static_cast<size_t>(j)]) legJoints_.push_back(j);
   spline_.setParams(params_.spline);
   start({});
 }
@@ -108,6 +117,10 @@ void WalkGenerator::weights(float el, float& wOld, float& wNew) const {
 WalkGenerator::Offset WalkGenerator::offset(int foot, float el) const {
   float wo, wn;
   weights(el, wo, wn);
+  return blend(foot, wo, wn);
+}
+
+WalkGenerator::Offset WalkGenerator::blend(int foot, float wo, float wn) const {
   return {start_[foot].p * wo + end_[foot].p * wn, start_[foot].yaw * wo + end_[foot].yaw * wn};
 }
 
@@ -217,7 +230,8 @@ PlanarFrame WalkGenerator::bodyAt(const Offset o[2], PlanarFrame* planted) const
 }
 
 PlanarFrame WalkGenerator::body() const {
-  const Offset o[2] = {offset(0), offset(1)};
+  Offset o[2];
+  o[planted_] = offset(planted_);  // bodyAt reads only the planted foot's
   return bodyAt(o);
 }
 
@@ -251,7 +265,9 @@ void WalkGenerator::frame(WalkFrame& out) const {
   const Skeleton& s = cycle_->skeleton();
   const float ph = phase();
   const int a = planted_, b = 1 - a;
-  const Offset o[2] = {offset(0), offset(1)};
+  float wo, wn;
+  weights(elapsed_, wo, wn);
+  const Offset o[2] = {blend(0, wo, wn), blend(1, wo, wn)};
   PlanarFrame still;  // the body the planted foot gives, without the hand-over's easing
   const PlanarFrame bd = bodyAt(o, &still);
   // The planted foot stays still in the world while the body eases after a footfall: its target
@@ -265,6 +281,16 @@ void WalkGenerator::frame(WalkFrame& out) const {
   // The legs reach the cycle's foot tracks (closed in foot space, see WalkCycle), warped.
   const float floor = cycle_->floorY();
   const bool lift = walking_ && (transforms_.extentHeight != 1.0f || transforms_.peak >= 0.0f);
+  // Forward kinematics of the legs' joints only (all the two-bone IK reads), into a buffer kept
+  // per thread: one pass serves both legs, each solve updating its own leg's joints.
+  thread_local std::vector<RigidTransform> world;
+  world.resize(static_cast<size_t>(s.size()));
+  for (int j : legJoints_) {
+    const size_t J = static_cast<size_t>(j);
+    const RigidTransform local{out.pose.rotation[J], out.pose.translation[J]};
+    const int parent = s[j].parent;
+    world[J] = parent < 0 ? local : world[static_cast<size_t>(parent)] * local;
+  }
   for (int f = 0; f < 2; ++f) {
     const FootFrame ft = cycle_->foot(f, ph);
     float dy = 0.0f;
@@ -284,7 +310,7 @@ void WalkGenerator::frame(WalkFrame& out) const {
       rot = glm::normalize(glm::angleAxis(keep.yaw, glm::vec3(0, 1, 0)) * rot);
     }
     const glm::vec3 ankleT = toeT - rot * out.pose.translation[static_cast<size_t>(toeJoint_[f])];
-    solveLimb(s, out.pose, f == 0 ? Limb::LeftLeg : Limb::RightLeg, ankleT, std::nullopt, rot);
+    solveTwoBone(s, legs_[f], out.pose, world, ankleT, std::nullopt, rot);
   }
 }
 

@@ -27,6 +27,7 @@
 #include "agents/walking/walk_cycle.h"
 #include "agents/walking/walk_transforms.h"
 #include "comms/state_io.h"
+#include "mannequin/ik.h"
 
 namespace gp {
 
@@ -89,6 +90,7 @@ class WalkGenerator {
   void weights(float el, float& wOld, float& wNew) const;  // el: cycle seconds into the step
   Offset offset(int foot, float el) const;
   Offset offset(int foot) const { return offset(foot, elapsed_); }
+  Offset blend(int foot, float wOld, float wNew) const;
   PlanarFrame plantedBody(float el) const;  // the body the planted foot gives, el into the step
   PlanarFrame warped(int foot, float ph, const Offset& o) const;
   // The body's floor frame, with the hand-over's easing; `planted`: the one the planted foot gives.
@@ -100,6 +102,8 @@ class WalkGenerator {
   KochanekBartelsSpline spline_;
   std::vector<glm::vec2> pending_;
   int toeJoint_[2] = {-1, -1};
+  TwoBoneChain legs_[2];
+  std::vector<int> legJoints_;  // the legs' joints and their ancestors, parents first: the FK the IK needs
   // State.
   int32_t planted_ = 0, walking_ = 0, arriving_ = 0, passed_ = 0;
   float stepStart_ = 0.0f, duration_ = 0.5f, elapsed_ = 0.0f;  // cycle seconds
