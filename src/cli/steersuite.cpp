@@ -1,5 +1,5 @@
 // geppetto steersuite TESTCASE.xml [--steering attention|detour] [--seed S] [--dump OUT.jsonl]
-//                    [--scene OUT.json] [--results OUT.json] [--max-seconds T] [--convert-only]
+//                    [--scene OUT.json] [--results OUT.json] [--max-seconds T] [--no-planner] [--convert-only]
 // Reads a SteerSuite test case (docs/steersuite.md), expands its random regions as SteerSuite's
 // reader does, converts it to a Geppetto scene and runs it with the chosen steering until every
 // agent has reached its goals or the time limit; prints SteerSuite's per-agent metrics, the
@@ -27,6 +27,7 @@ struct SteersuiteArgs {
   std::string results;
   double maxSeconds = 0;
   bool convertOnly = false;
+  bool noPlanner = false;
   CommonOptions common;
 };
 
@@ -96,6 +97,7 @@ int steersuite(const SteersuiteArgs& a) {
   ro.steering = a.steering == "detour" ? Steering::Detour : Steering::Attention;
   ro.seed = a.common.seed;
   ro.maxSeconds = a.maxSeconds;
+  ro.planner = !a.noPlanner;
   std::ofstream dump;
   if (!a.dump.empty()) {
     dump.open(a.dump, std::ios::binary | std::ios::trunc);
@@ -143,6 +145,7 @@ GP_COMMAND("steersuite", "Run a SteerSuite test case and print its SteerSuite me
              sub.add_option("--results", a->results, "Write the metrics as JSON here");
              sub.add_option("--max-seconds", a->maxSeconds, "Stop the run after this many simulated seconds (0: the time limit)")
                  ->check(CLI::NonNegativeNumber);
+             sub.add_flag("--no-planner", a->noPlanner, "Attention mode: leave walking.planner off (walls avoided reactively only)");
              sub.add_flag("--convert-only", a->convertOnly, "Only convert (and --scene); do not run");
              addCommonOptions(sub, a->common, kSeed);
              return [a] { return steersuite(*a); };

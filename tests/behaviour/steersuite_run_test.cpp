@@ -160,6 +160,21 @@ TEST(SteersuiteRun, TwoOncomingAgentsBothArriveInBothModes) {
   }
 }
 
+TEST(SteersuiteRun, TheIssuesTenTargetCasesReachWithNoMoreCollisionsThanDetourCrowd) {
+  // Issue 11's targets: the attention-steered actors all reach their goals with no more collisions
+  // (SteerSuite contact episodes) than DetourCrowd's. Before the actors' body radius was the file's
+  // 0.5 m and the planner was on, 3 of the 10 met it (docs/steersuite.md).
+  for (const char* f : {"oncoming-1.xml", "oncoming-3.xml", "oncoming-obstacle.xml", "crossing-1.xml", "crossing-3.xml",
+                        "crossing-5.xml", "crossing-obstacle.xml", "simple-2.xml", "simple-obstacle-1.xml", "curves.xml"}) {
+    const RunResult a = run(f, Steering::Attention), d = run(f, Steering::Detour);
+    int ca = 0, cd = 0;
+    for (const AgentResult& x : a.agents) ca += x.metrics.collisions;
+    for (const AgentResult& x : d.agents) cd += x.metrics.collisions;
+    EXPECT_EQ(a.reached, static_cast<int>(a.agents.size())) << f;
+    EXPECT_LE(ca, cd) << f;
+  }
+}
+
 TEST(SteersuiteRun, ATimeCutStopsTheRunAndCountsAgentsStillGoing) {
   const RunResult r = run("crossing-1.xml", Steering::Attention, 3.0);
   checkRun({"crossing-1.xml", 2, 0, 0}, r, Steering::Attention);

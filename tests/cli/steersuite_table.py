@@ -4,6 +4,7 @@
 a Markdown table. Cases with more than --large agents are cut at --cut simulated seconds (marked).
 
 usage: tests/cli/steersuite_table.py BUILD/src/geppetto [--shared DIR] [--large N] [--cut S] [--jobs J]
+                                     [--skip FILE ...] [--only FILE ...]
 """
 import argparse, json, os, subprocess, sys, tempfile
 from concurrent.futures import ThreadPoolExecutor
@@ -16,11 +17,13 @@ ap.add_argument("--large", type=int, default=150, help="agents above this are cu
 ap.add_argument("--cut", type=float, default=20.0, help="simulated seconds for large cases")
 ap.add_argument("--jobs", type=int, default=2)
 ap.add_argument("--only", nargs="*", help="file names (relative to testcases/) to run")
+ap.add_argument("--skip", nargs="*", default=[], help="file names (relative to testcases/) not to run")
 a = ap.parse_args()
 root = os.path.join(a.shared, "steersuite", "testcases")
 files = sorted(f for f in os.listdir(root) if f.endswith(".xml") and f != "TestCaseSchema.xsd")
 files += sorted("more/" + f for f in os.listdir(os.path.join(root, "more")) if f.endswith(".xml"))
 if a.only: files = [f for f in files if f in a.only]
+files = [f for f in files if f not in a.skip]
 tmp = tempfile.mkdtemp(prefix="gp_steer_table_")
 
 def agents(f):
@@ -64,3 +67,27 @@ for f in files:
 print()
 print("Sum of composite01 over the %d cases run to the end in both modes: attention %.1f, detour %.1f (ratio %.3f)."
       % (comparable, sa, sd, sa / sd if sd else float("nan")))
+ca = cd = 0.0
+cut = within = 0
+for f in files:
+    A, D = r[(f, "attention")], r[(f, "detour")]
+    if "error" in A or "error" in D or not (A["stopped_early"] or D["stopped_early"]): continue
+    ca += A["composite01"]; cd += D["composite01"]; cut += 1
+    within += A["composite01"] <= 1.2 * D["composite01"]
+if cut:
+    print("Cases cut at %g s (%d): composite01 over the cut summed: attention %.1f, detour %.1f (ratio %.3f); "
+          "attention within 20%% of detour or better on %d of them." % (a.cut, cut, ca, cd, ca / cd if cd else float("nan"), within))
+
+# The issue's ten target cases: the attention actors all reach their goals with no more collisions
+# than DetourCrowd's.
+targets = ["oncoming-1.xml", "oncoming-3.xml", "oncoming-obstacle.xml", "crossing-1.xml", "crossing-3.xml",
+           "crossing-5.xml", "crossing-obstacle.xml", "simple-2.xml", "simple-obstacle-1.xml", "curves.xml"]
+met = []
+for f in targets:
+    if (f, "attention") not in r: continue
+    A, D = r[(f, "attention")], r[(f, "detour")]
+    ok = "error" not in A and "error" not in D and A["reached"] == A["agents"] and A["collisions"] <= D["collisions"]
+    met.append(ok)
+    print("target %s: attention %s/%s reached, %s collisions; detour %s: %s" % (
+        f, A.get("reached"), A.get("agents"), A.get("collisions"), D.get("collisions"), "met" if ok else "NOT met"))
+if met: print("targets met: %d of %d" % (sum(met), len(met)))

@@ -32,11 +32,6 @@ bool goalReached(const Goal& g, glm::vec2 p, float radius) {
   return false;
 }
 
-double paramDefault(std::string_view name) {
-  const ParamSpec* s = findParam(walkingParams(), name);
-  return s ? s->def : 0.0;
-}
-
 }  // namespace
 
 RunResult runTestCase(const ExpandedCase& c, const RunOptions& o) {
@@ -47,15 +42,15 @@ RunResult runTestCase(const ExpandedCase& c, const RunOptions& o) {
   ConvertedCase& cc = res.converted;
   SceneDescription& scene = cc.scene;
   const size_t n = cc.actors.size();
-  const double clearance = paramDefault("walk_around_clearance");
   for (size_t i = 0; i < n; ++i) {
     ActorDesc& d = scene.actors[i];
-    const double r = cc.actors[i].radius;
-    if (o.steering == Steering::Attention) {
-      d.walking["walk_around_clearance"] = std::clamp(clearance + 2.0 * (r - kBodyRadius), 0.0, 10.0);
-    } else {
-      d.attention["perception_radius"] = 0.1;
-    }
+    // The file's disc radius is the actor's body: its own avoidance and the cylinder others see.
+    const ParamSpec* rs = findParam(walkingParams(), "body_radius");
+    d.walking["body_radius"] = std::clamp(static_cast<double>(cc.actors[i].radius), rs->min, rs->max);
+    // Walls and pillars are static: the global planner (issue 6's, Recast/Detour over them at frame
+    // 0) gives the attention-steered actors their way round them, as DetourCrowd has its mesh.
+    if (o.steering == Steering::Attention && o.planner) d.walking["planner"] = true;
+    if (o.steering == Steering::Detour) d.attention["perception_radius"] = 0.1;
   }
   res.timeLimit = cc.timeLimit;
 

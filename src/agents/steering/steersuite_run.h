@@ -15,10 +15,11 @@
 //   10 s), or earlier at `maxSeconds` when given.
 // - Positions are the bodies' floor points sampled every frame at the scene's 20 Hz; metrics and
 //   composite01 come from steersuite_metrics.h with the SteerSuite radii and obstacles.
-// - The SteerSuite radius (0.5 m in every public file) is larger than the actors' body radius
-//   (kBodyRadius, 0.2 m, fixed for every actor): for the attention mode each actor's
-//   walking.walk_around_clearance is raised by the difference (2 r - 2 kBodyRadius), so walking
-//   round another actor or an obstacle leaves the room SteerSuite's discs need.
+// - The SteerSuite radius (0.5 m in every public file) is each actor's walking.body_radius: its
+//   own avoidance keeps that room, and the body cylinder the other actors see has that radius.
+//   In attention mode walking.planner is on: the navigation agent's global planner (Recast/Detour
+//   over the static obstacles at frame 0, floor eroded by the body radius + 0.1 m) plans the way
+//   round walls and pillars; attention and the reactive agents handle the other actors.
 //   In detour mode each actor's attention.perception_radius is 0.1 m, which leaves its reactive
 //   avoidance nothing to react to: DetourCrowd alone decides.
 #include <iosfwd>
@@ -38,6 +39,7 @@ struct RunOptions {
   Steering steering = Steering::Attention;
   std::optional<uint64_t> seed;     // the scene's seed (our keyed generator)
   double maxSeconds = 0;            // s, stop earlier than the time limit; 0 = the time limit
+  bool planner = true;              // attention mode: walking.planner on (the global planner for walls)
   std::ostream* dump = nullptr;     // one JSON record per frame (docs/dump-format.md) when set
   DetourSteeringParams detour;
 };
