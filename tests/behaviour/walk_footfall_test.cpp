@@ -103,5 +103,29 @@ TEST(WalkFootfalls, CycleSpeedMatchesTheClipsOwnSpeed) {
   if (tested < 2) GTEST_SKIP() << "GEPPETTO_SHARED/mocap is absent";
 }
 
+// The closed cycle's foot tracks have no kink anywhere, the loop's wrap included: the planted
+// foot's track moves the body, so a kink there is a jump of the actor. Second differences over one
+// 1/120 s sample: measured at most 4.4 mm and 0.017 rad on every walk (1.8 mm and 0.006 rad at the
+// wrap); the joint-space closure against the next footfall's sample had 92 mm and 0.47 rad at
+// 12_03's wrap (its thigh and ankle swap twist there) and 91 mm mid-cycle.
+TEST(WalkCycle, FootTracksAreSmoothAcrossTheLoop) {
+  int tested = 0;
+  for (const auto& wf : kWalks) {
+    if (!walktest::walkClip(wf)) continue;
+    ++tested;
+    SCOPED_TRACE(wf.name);
+    const WalkCycle& c = walktest::walkCycle(wf);
+    const float dt = 1.0f / 120.0f;
+    for (int f = 0; f < 2; ++f)
+      for (int k = 0; k < c.sampleCount(); ++k) {
+        const float p = static_cast<float>(k) * dt;
+        const FootFrame a = c.foot(f, p - dt), b = c.foot(f, p), d = c.foot(f, p + dt);
+        ASSERT_LT(glm::length(a.toe - 2.0f * b.toe + d.toe), 0.01f) << "foot " << f << " sample " << k;
+        ASSERT_LT(std::fabs(wrapAngle(a.yaw - b.yaw) - wrapAngle(b.yaw - d.yaw)), 0.1f) << "foot " << f << " sample " << k;
+      }
+  }
+  if (tested < 2) GTEST_SKIP() << "GEPPETTO_SHARED/mocap is absent (only the project's walk was tested)";
+}
+
 }  // namespace
 }  // namespace gp
