@@ -258,6 +258,10 @@ void WalkGenerator::advance(float dt, WalkFrame& out) {
       }
     }
   }
+  if (!walking_) {  // a body that stood has no velocity to carry into its next first step
+    handV_ = glm::vec2(0.0f);
+    handW_ = 0.0f;
+  }
   frame(out);
 }
 
