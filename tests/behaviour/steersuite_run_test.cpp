@@ -175,6 +175,22 @@ TEST(SteersuiteRun, TheIssuesTenTargetCasesReachWithNoMoreCollisionsThanDetourCr
   }
 }
 
+TEST(SteersuiteRun, GoalSequencesAreWalkedOneGoalAtATimeInBothModes) {
+  // simple-emitter: (-1, 1) then back to the start (-1, 0); simple-obstacle-example: four goals
+  // round a pillar and a wall, the last its start. Handed the whole sequence at once, the attention
+  // mode's walk stood still for the whole run (a route ending where it began).
+  for (Steering s : {Steering::Attention, Steering::Detour}) {
+    const RunResult e = run("simple-emitter.xml", s);
+    ASSERT_EQ(e.agents.size(), 1u);
+    EXPECT_EQ(e.agents[0].goalsReached, 2) << name(s);
+    EXPECT_TRUE(e.agents[0].reached) << name(s);
+    const RunResult x = run("simple-obstacle-example.xml", s);
+    ASSERT_EQ(x.agents.size(), 1u);
+    EXPECT_EQ(x.agents[0].goalsReached, 4) << name(s);
+    EXPECT_GT(x.agents[0].metrics.energy, 0) << name(s);
+  }
+}
+
 TEST(SteersuiteRun, ATimeCutStopsTheRunAndCountsAgentsStillGoing) {
   const RunResult r = run("crossing-1.xml", Steering::Attention, 3.0);
   checkRun({"crossing-1.xml", 2, 0, 0}, r, Steering::Attention);

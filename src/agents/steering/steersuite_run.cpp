@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <ostream>
+#include <stdexcept>
 
 #include "agents/navigation/navigation_agent.h"
 #include "agents/scene/simulation.h"
@@ -32,6 +33,63 @@ bool goalReached(const Goal& g, glm::vec2 p, float radius) {
   return false;
 }
 
+// Attention mode: each actor walks one goal at a time, as SteerSuite's agents seek them. The scene
+// gives it only its first goal; when the body's floor point reaches the current one (the runner's
+// rule, goalReached) the next is sent as a walk request, which the navigation agent plans (and the
+// global planner routes) afresh. Handed the whole sequence as destinations, the walk generator stood
+// still when the route ended where it began (simple-obstacle-example, simple-emitter).
+class SteerGoals final : public gp::Agent {
+ public:
+  struct Spec {
+    Actor* actor;
+    std::vector<Goal> goals;
+    float radius;
+  };
+  explicit SteerGoals(std::vector<Spec> specs) : gp::Agent("steersuite_goals"), specs_(std::move(specs)) {
+    for (const Spec& s : specs_) {
+      CommBundle* walk = s.actor->bundle().findChild("walk");
+      CommBase* r = walk ? walk->find("request") : nullptr;
+      if (!r || r->type() != typeid(WalkRequest))
+        throw Error("steersuite goals (" + s.actor->id() + "): no walk.request (the actor has no navigation agent)");
+      requests_.push_back(static_cast<Comm<WalkRequest>*>(r));
+    }
+    goal_.assign(specs_.size(), 0);
+  }
+  Phase phase() const override { return Phase::Perception; }
+  void reset() override { std::fill(goal_.begin(), goal_.end(), 0); }
+  void advanceFrame(const FrameContext&) override {
+    for (size_t i = 0; i < specs_.size(); ++i) {
+      const Spec& s = specs_[i];
+      const int before = goal_[i];
+      const glm::vec3 b = *s.actor->body().position.ptr();
+      while (goal_[i] < static_cast<int>(s.goals.size()) && goalReached(s.goals[static_cast<size_t>(goal_[i])], {b.x, b.z}, s.radius))
+        ++goal_[i];
+      if (goal_[i] == before || goal_[i] >= static_cast<int>(s.goals.size())) continue;
+      glm::vec2 t;
+      if (!goalTarget(s.goals[static_cast<size_t>(goal_[i])], t)) continue;
+      WalkRequest r;
+      r.position = glm::vec3(t.x, 0.0f, t.y);
+      r.requester = static_cast<int32_t>(i);
+      requests_[i]->set(r);
+    }
+  }
+  void saveState(StateWriter& w) const override {
+    const uint64_t n = goal_.size();
+    w.pod(n);
+    w.raw(goal_.data(), n * sizeof(int32_t));
+  }
+  void loadState(StateReader& r) override {
+    const auto n = r.pod<uint64_t>();
+    if (n != goal_.size()) throw std::logic_error("SteerGoals: state for another case");
+    r.raw(goal_.data(), n * sizeof(int32_t));
+  }
+
+ private:
+  std::vector<Spec> specs_;
+  std::vector<Comm<WalkRequest>*> requests_;
+  std::vector<int32_t> goal_;  // per actor: the goal it walks to (state)
+};
+
 }  // namespace
 
 RunResult runTestCase(const ExpandedCase& c, const RunOptions& o) {
@@ -51,6 +109,16 @@ RunResult runTestCase(const ExpandedCase& c, const RunOptions& o) {
     // 0) gives the attention-steered actors their way round them, as DetourCrowd has its mesh.
     if (o.steering == Steering::Attention && o.planner) d.walking["planner"] = true;
     if (o.steering == Steering::Detour) d.attention["perception_radius"] = 0.1;
+    if (o.steering == Steering::Attention) {
+      // One goal at a time (SteerGoals): the scene's destinations are the first goal's target.
+      d.destinations.clear();
+      for (const Goal& g : cc.actors[i].goals) {
+        glm::vec2 t;
+        if (!goalTarget(g, t)) continue;
+        d.destinations.push_back(glm::vec3(t.x, 0.0f, t.y));
+        break;
+      }
+    }
   }
   res.timeLimit = cc.timeLimit;
 
@@ -73,6 +141,11 @@ RunResult runTestCase(const ExpandedCase& c, const RunOptions& o) {
       sim.applySet("actors." + scene.actors[i].id + ".walking.speed_modifier=" + std::to_string(m), 0);
     }
     break;  // one clip for every actor (convertToScene gives them all the default walk)
+  }
+  if (o.steering == Steering::Attention) {
+    std::vector<SteerGoals::Spec> specs;
+    for (size_t i = 0; i < n; ++i) specs.push_back({sim.actors()[i].get(), cc.actors[i].goals, cc.actors[i].radius});
+    sim.timeline().add<SteerGoals>(std::move(specs));
   }
   DetourSteering* detour = nullptr;
   if (o.steering == Steering::Detour) {
