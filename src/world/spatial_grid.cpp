@@ -5,7 +5,8 @@
 namespace gp {
 
 SpatialGrid::SpatialGrid(const SpatialGrid& o)
-    : cell_(o.cell_), entries_(o.entries_), cells_(o.cells_), big_(o.big_), seen_(o.seen_), stamp_(o.stamp_), count_(o.count_) {
+    : cell_(o.cell_), entries_(o.entries_), cells_(o.cells_), big_(o.big_), seen_(o.seen_), stamp_(o.stamp_), count_(o.count_),
+      large_(o.large_) {
   rebuildDense(o.denseX0_, o.denseX0_ + static_cast<int>(o.denseW_) - 1, o.denseZ0_, o.denseZ0_ + static_cast<int>(o.denseH_) - 1);
 }
 
@@ -19,6 +20,7 @@ SpatialGrid& SpatialGrid::operator=(const SpatialGrid& o) {
     seen_ = std::move(copy.seen_);
     stamp_ = copy.stamp_;
     count_ = copy.count_;
+    large_ = std::move(copy.large_);
     rebuildDense(copy.denseX0_, copy.denseX0_ + static_cast<int>(copy.denseW_) - 1, copy.denseZ0_,
                  copy.denseZ0_ + static_cast<int>(copy.denseH_) - 1);
   }
@@ -99,11 +101,20 @@ void SpatialGrid::unfile(uint32_t id) {
   e.x1 = e.x0 - 1;
 }
 
+void SpatialGrid::setLarge(uint32_t id, bool large) {
+  Entry& e = entries_[id];
+  if (e.large == large) return;
+  e.large = large;
+  if (large) large_.push_back(id);
+  else large_.erase(std::remove(large_.begin(), large_.end(), id), large_.end());
+}
+
 void SpatialGrid::update(uint32_t id, glm::vec2 c, float radius) {
   if (id >= entries_.size()) {
     entries_.resize(id + 1);
     seen_.resize(id + 1, 0u);
   }
+  setLarge(id, radius > cell_);
   Entry& e = entries_[id];
   const int x0 = cellOf(c.x - radius), x1 = cellOf(c.x + radius), z0 = cellOf(c.y - radius), z1 = cellOf(c.y + radius);
   e.centre = c;
@@ -127,6 +138,7 @@ void SpatialGrid::update(uint32_t id, glm::vec2 c, float radius) {
 
 void SpatialGrid::remove(uint32_t id) {
   if (id >= entries_.size() || !entries_[id].present) return;
+  setLarge(id, false);
   unfile(id);
   entries_[id].present = false;
   --count_;
@@ -142,6 +154,7 @@ void SpatialGrid::clear() {
   entries_.clear();
   seen_.clear();
   count_ = 0;
+  large_.clear();
 }
 
 }  // namespace gp

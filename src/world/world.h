@@ -92,6 +92,16 @@ class World {
     d = len > 1e-6f ? d / len : glm::vec2(0, 1);
     grid_.inCone(glm::vec2(apex.x, apex.z), d, halfAngleDeg, r, [&](uint32_t i) { fn(*objects_[i]); });
   }
+  // inCone restricted to a strip ahead of the apex (SpatialGrid::inStrip): for a query about the
+  // actor's path, which visits the cells along it rather than all of the cone's.
+  template <class Fn>
+  void inStrip(const glm::vec3& apex, const glm::vec3& dir, float length, float halfWidth, float halfAngleDeg, float r,
+               Fn&& fn) const {
+    glm::vec2 d(dir.x, dir.z);
+    const float len = glm::length(d);
+    d = len > 1e-6f ? d / len : glm::vec2(0, 1);
+    grid_.inStrip(glm::vec2(apex.x, apex.z), d, length, halfWidth, halfAngleDeg, r, [&](uint32_t i) { fn(*objects_[i]); });
+  }
 
  private:
   friend class WorldUpdate;

@@ -257,6 +257,7 @@ PlanarFrame NavigationAgent::keyedStart() const {
 }
 
 void NavigationAgent::reset() {
+  gaze_ = GazeSource(actor_);  // every agent's comms exist by now
   const CommBundle* g = actor_.bundle().findChild("gaze");
   focusKind_ = findComm<int>(g, "focus_kind");
   focusObject_ = findComm<int>(g, "focus_object");
@@ -444,7 +445,7 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
   if (walker_.walking()) {
     const PlanarFrame b = walker_.body();
     const glm::vec2 fwd = heading(), left = leftOf(fwd);
-    const glm::vec3 eye = eyePosition(actor_), gaze = gazeDirection(actor_);
+    const glm::vec3 eye = gaze_.eye(), gaze = gaze_.gazeDir();
     const glm::vec2 gazeFlat = xz(gaze);
     const float gazeLen = glm::length(gazeFlat);
     const float reach = std::min(static_cast<float>(p.radius), kPathLookahead);
@@ -456,7 +457,10 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
     const bool busy = lookSource_ && lookSource_->hasValue() && *lookSource_->ptr() == static_cast<int>(LookSource::Immediate);
     int32_t central = -1;
     float centralAlong = 1e30f;
-    world_.inCone(glm::vec3(b.p.x, 0, b.p.y), glm::vec3(fwd.x, 0, fwd.y), 90.0f, reach, [&](const PhysicalObject& o) {
+    // The corridor's objects: the strip along the heading holds every one the tests below keep
+    // (a footprint's half width is at most its radius).
+    world_.inStrip(glm::vec3(b.p.x, 0, b.p.y), glm::vec3(fwd.x, 0, fwd.y), reach, p.bodyRadius + kCorridorMargin, 90.0f, reach,
+                   [&](const PhysicalObject& o) {
       if (o.index() == self || !obstacle(o)) return;
       const int32_t id = static_cast<int32_t>(o.index());
       const Footprint fp = objectFootprint(o);
@@ -534,7 +538,7 @@ void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx)
   const float now = static_cast<float>(ctx.time);
   const glm::vec2 fwd = heading();
   const float speed = walkSpeed();
-  const glm::vec3 eye = eyePosition(actor_);
+  const glm::vec3 eye = gaze_.eye();
   const glm::vec3 vel(fwd.x * speed, 0, fwd.y * speed);
   const float headingDeg = glm::degrees(std::atan2(fwd.x, fwd.y));
   const uint32_t self = actor_.body().index();
@@ -642,12 +646,13 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
     // earlier, it had its chance of a monitor request or a look. A moving one is watched in the
     // periphery every frame (it may come into the path at any time).
     if (!aware_ || !aware_->hasValue()) return;
-    const glm::vec3 eye = eyePosition(actor_), gaze = gazeDirection(actor_);
+    const glm::vec3 eye = gaze_.eye(), gaze = gaze_.gazeDir();
     for (int32_t i : *aware_->ptr())
       if (i >= 0 && static_cast<size_t>(i) < world_.size()) {
         const PhysicalObject& o = world_.object(static_cast<uint32_t>(i));
-        if (!vision::inPeripheralVision(eye, gaze, o.centre())) continue;
+        // (The cheap test first: most of what an actor is aware of is still and not new to its path.)
         if (glm::length(xz(seenVelocity(o))) < kStillSpeed && !std::binary_search(entered_.begin(), entered_.end(), i)) continue;
+        if (!vision::inPeripheralVision(eye, gaze, o.centre())) continue;
         test(o);
       }
   } else {
@@ -1178,7 +1183,7 @@ void NavigationAgent::field(const FrameContext& ctx, bool stepStart) {
     for (size_t i = 0; i < world_.size(); ++i) {
       const PhysicalObject& o = world_.object(static_cast<uint32_t>(i));
       if (o.index() == actor_.body().index() || !(actor_.seenFeature(o, "field").value_or(0.0) > 0)) continue;
-      const float d = glm::length(o.centre() - eyePosition(actor_));
+      const float d = glm::length(o.centre() - gaze_.eye());
       if (d < best) {
         best = d;
         fl.ball = static_cast<int32_t>(i);
@@ -1190,7 +1195,7 @@ void NavigationAgent::field(const FrameContext& ctx, bool stepStart) {
   // The ball's motion as the eye sees it: velocity and acceleration from its change of position.
   const glm::vec3 pos = b.centre();
   const glm::vec3 vel = dt > 0 && fl.phase > 0 ? (pos - fl.lastBall) / dt : glm::vec3(0.0f);
-  const glm::vec3 eye = eyePosition(actor_);
+  const glm::vec3 eye = gaze_.eye();
   if (fl.phase == 0) {
     const bool moved = ctx.frame > 0 && dt > 0 && glm::length(pos - fl.lastBall) > 0.5f * dt;
     fl.lastBall = pos;

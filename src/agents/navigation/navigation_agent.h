@@ -59,6 +59,7 @@
 #include <vector>
 
 #include "agents/agent.h"
+#include "agents/attention/attention_manager.h"
 #include "agents/attention/attention_request.h"
 #include "agents/body/pose_layer.h"
 #include "agents/navigation/fielder.h"
@@ -191,6 +192,7 @@ class NavigationAgent final : public Agent {
   const Comm<double>* immediateTtc_;
   const Comm<double>* radius_;
   const Comm<double>* monitorProbability_;
+  GazeSource gaze_{actor_};  // the eyes and gaze direction, found again at reset (read many times a frame)
   const Comm<int>* focusKind_ = nullptr;
   const Comm<int>* focusObject_ = nullptr;
   const Comm<int>* lookSource_ = nullptr;
