@@ -40,6 +40,9 @@ float clearanceFor(const PhysicalObject& o, double clearance) {
 }
 constexpr float kPathLookahead = 12.0f;  // m: path vision looks this far ahead at most
 constexpr float kReportAgain = 1.0f;     // s: a collision confirmed again after this is reported again
+// s: a side-on obstacle is stopped for on a collision judgement at most this old; with an older
+// one the actor carries on while it looks again (updateThreats asks for the look after kReportAgain).
+constexpr float kStaleJudgement = 2.5f;
 constexpr double kMonitorInterval = 0.8; // s: between the looks at an obstacle passed on
 constexpr double kMonitorMinDistance = 0.5;  // m: the looks end as the obstacle is passed
 constexpr float kCrossingLookAhead = 2.5f;   // m: while stepping over, the gaze goes this far ahead on the path
@@ -647,6 +650,24 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
     // periphery every frame (it may come into the path at any time).
     if (!aware_ || !aware_->hasValue()) return;
     const glm::vec3 eye = gaze_.eye(), gaze = gaze_.gazeDir();
+    // A moving obstacle seen in the periphery that will come within reach of the body in under
+    // attention.immediate_ttc at the present motions captures attention (an immediate look), as one
+    // moving into the corridor does in path vision: a long obstacle crossing the path (a car)
+    // enters the corridor only as it arrives, and by then the eyes may have turned from it.
+    const bool busy = lookSource_ && lookSource_->hasValue() && *lookSource_->ptr() == static_cast<int>(LookSource::Immediate);
+    const int32_t focus =
+        focusKind_ && focusObject_ && focusKind_->hasValue() && *focusKind_->ptr() == 1 ? *focusObject_->ptr() : -1;
+    auto comingIntoPath = [&](const PhysicalObject& o) {
+      const int32_t id = static_cast<int32_t>(o.index());
+      if (busy || focus == id || findThreat(id) || plannedAround(o) || !obstacle(o)) return;
+      const glm::vec2 ov = xz(seenVelocity(o));
+      if (glm::length(ov) < kStillSpeed) return;
+      const Footprint fp = objectFootprint(o);
+      if (glm::dot(fp.centre - b.p, fwd) + fp.halfWidthAlong(fwd) <= 0) return;  // behind
+      const Sweep a = sweep(fp, b.p, ov - fwd * speed, static_cast<float>(p.immediateTtc));
+      if (a.time <= 0 || a.distance > p.bodyRadius + kMissMargin) return;
+      sendRequest(AttentionRequest::Immediate, id, false);
+    };
     for (int32_t i : *aware_->ptr())
       if (i >= 0 && static_cast<size_t>(i) < world_.size()) {
         const PhysicalObject& o = world_.object(static_cast<uint32_t>(i));
@@ -654,6 +675,7 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
         if (glm::length(xz(seenVelocity(o))) < kStillSpeed && !std::binary_search(entered_.begin(), entered_.end(), i)) continue;
         if (!vision::inPeripheralVision(eye, gaze, o.centre())) continue;
         test(o);
+        comingIntoPath(o);
       }
   } else {
     scratch_.clear();
@@ -834,7 +856,7 @@ void NavigationAgent::resumeWalk() {
   event(EventType::Resume, o);
 }
 
-void NavigationAgent::decide(Threat& t, const Params& p, const FrameContext&) {
+void NavigationAgent::decide(Threat& t, const Params& p, const FrameContext& ctx) {
   const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
   const bool moving = glm::length(xz(seenVelocity(o))) >= kStillSpeed;
   if (t.kind == 0) {
@@ -858,7 +880,7 @@ void NavigationAgent::decide(Threat& t, const Params& p, const FrameContext&) {
       t.announced |= 2;
       event(EventType::SpeedUpFor, t.object);
     }
-  } else if (t.ttc < p.stopTtc || t.imminent) {
+  } else if (t.imminent || (t.ttc < p.stopTtc && static_cast<float>(ctx.time) - t.reported <= kStaleJudgement)) {
     stopFor(t);
   }
 }
@@ -952,7 +974,17 @@ void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
       // Carrying on until the stop threshold - while the two are still on a collision course.
       const Sweep a = sweep(fp, walker_.body().p, v, kHorizon);
       const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(o, p.clearance));
-      if (a.distance <= p.bodyRadius + room) decide(t, p, ctx);
+      if (a.distance <= p.bodyRadius + room) {
+        // Carrying on for it, the actor looks at it again once its last confirmation is
+        // kReportAgain old (the collision detector then confirms it afresh), so that a stop
+        // follows a recent judgement - a monitor request alone may wait behind other looks.
+        const bool busy = lookSource_ && lookSource_->hasValue() && *lookSource_->ptr() == static_cast<int>(LookSource::Immediate);
+        const bool onIt = focusKind_ && focusObject_ && focusKind_->hasValue() && *focusKind_->ptr() == 1 &&
+                          *focusObject_->ptr() == t.object;
+        if (static_cast<float>(ctx.time) - t.reported > kReportAgain && !busy && !onIt)
+          sendRequest(AttentionRequest::Immediate, t.object, false);
+        decide(t, p, ctx);
+      }
     }
     ++i;
   }
