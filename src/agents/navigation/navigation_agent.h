@@ -17,6 +17,9 @@
 //  * an object of the aware list in the path with TTC under walking.imminent_ttc, seen in the
 //    periphery now, goes straight to them (`imminent_in_path`, 6.3.1 footnote 2) - a still one
 //    only on the frame it comes into the path ahead (seen earlier, it had its chance of a look);
+//    a moving one in the periphery that will come within reach of the body within
+//    attention.immediate_ttc (a car crossing the path enters the corridor only as it arrives) gets
+//    an immediate look;
 //  * with walking.attention_gating false every avoid object within the perception radius is tested
 //    every frame instead (the bearing change extrapolated over a 0.3 s virtual fixation);
 //  * frontal collisions: walk around (`walk_around`): control points beside the obstacle where the
@@ -25,8 +28,9 @@
 //    (meeting within one step) makes the actor stop until it has passed (`stop_for`);
 //  * side-on collisions: TTC above walking.safe_ttc, and the actor can cross the obstacle's path at
 //    the raised speed before its front arrives: speed modifier and transform extent raised
-//    (`speed_up_for`) until the obstacle has passed; else carry on until TTC falls below
-//    walking.stop_ttc, then stop (`stop_for`) and start again (`resume`) when the obstacle has
+//    (`speed_up_for`) until the obstacle has passed; else carry on (looking at it again once its
+//    last report is 1 s old) until TTC falls below walking.stop_ttc, then stop (`stop_for`, on a
+//    judgement at most 2.5 s old) and start again (`resume`) when the obstacle has
 //    crossed the path or its TTC is negative. An obstacle that stands still while the actor stands
 //    stopped for it (two walkers stopped for each other never see the other pass) is decided by
 //    priority (obstacle_avoidance.h goesFirst: the one nearer the crossing of their facing lines
