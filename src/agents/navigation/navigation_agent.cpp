@@ -460,6 +460,8 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
     const bool busy = lookSource_ && lookSource_->hasValue() && *lookSource_->ptr() == static_cast<int>(LookSource::Immediate);
     int32_t central = -1;
     float centralAlong = 1e30f;
+    int32_t blind = -1;  // the nearest unlooked obstacle close ahead in the corridor beyond the periphery
+    float blindAlong = 1e30f;
     // The corridor's objects: the strip along the heading holds every one the tests below keep
     // (a footprint's half width is at most its radius).
     world_.inStrip(glm::vec3(b.p.x, 0, b.p.y), glm::vec3(fwd.x, 0, fwd.y), reach, p.bodyRadius + kCorridorMargin, 90.0f, reach,
@@ -471,7 +473,19 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
       const float along = glm::dot(r, fwd) - fp.halfWidthAlong(fwd);
       if (along <= 0 || along > reach) return;
       if (std::fabs(glm::dot(r, left)) > fp.halfWidthAlong(left) + p.bodyRadius + kCorridorMargin) return;
-      if (!vision::inPeripheralVision(eye, gaze, o.centre())) return;
+      if (!vision::inPeripheralVision(eye, gaze, o.centre())) {
+        // Out of sight behind the periphery: a still one close ahead (TTC under immediate_ttc) that
+        // has not been looked at turns the eyes back to it (below).
+        if (!busy && speed > 1e-3f && along / speed < p.immediateTtc && glm::length(xz(seenVelocity(o))) < kStillSpeed &&
+            !findThreat(id) &&
+            !std::binary_search(captured_.begin(), captured_.end(), Captured{0, id},
+                                [](const Captured& a, const Captured& c) { return a.object < c.object; }) &&
+            along < blindAlong) {
+          blind = id;
+          blindAlong = along;
+        }
+        return;
+      }
       now.push_back(id);
       const bool seenBefore = std::binary_search(inPath_.begin(), inPath_.end(), id);
       if (!seenBefore) {
@@ -508,6 +522,11 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
     if (central >= 0) {
       sendRequest(AttentionRequest::Immediate, central, true);
       sendRequest(AttentionRequest::Aware, central, false);
+    } else if (blind >= 0) {
+      // A walking actor whose gaze has turned so far from its path (a look at a place it has walked
+      // past) that something close in its way is beyond the periphery looks back at it: it is on
+      // the aware list (path vision saw it come into the corridor), just out of sight now.
+      sendRequest(AttentionRequest::Immediate, blind, true);
     }
   }
   std::sort(now.begin(), now.end());
