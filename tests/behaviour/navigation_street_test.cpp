@@ -125,13 +125,10 @@ TEST(NavigationStreet, LookingAroundSeesTheCarEarlierAndPassesInFrontLookingForw
               around.stopped, around.medianFirstLook);
   std::printf("look_forward: sped up %d / %d, stopped %d, median first look %.2f s\n", forward.spedUp, seeds,
               forward.stopped, forward.medianFirstLook);
-  // Measured (3bfe9b8): CI (seeds 1-20) look_around sped up 16 and stopped 3, look_forward stopped
+  // Measured (b862a11): CI (seeds 1-20) look_around sped up 16 and stopped 3, look_forward stopped
   // 16 and sped up 4; median first looks 22.9 / 27.7 s; no bump, no attention-first violation.
   // GEPPETTO_FULL=1 (seeds 1-50): look_around sped up 38, stopped 10; look_forward stopped 41, sped
-  // up 9; medians 23.1 / 27.7 s; but this test FAILS there: look_around seed 35 (and glance seed
-  // 35) walks into the rubbish bin, never looked at - a 5 s undirected look at a fixed point she
-  // walks past turns her gaze more than 90 deg from the path while the bin is 1.4 m ahead (see
-  // docs/walking.md, Not done).
+  // up 9; medians 23.1 / 27.7 s; glance sped up 44, stopped 4; no bump or violation in 150 runs.
   if (navtest::kSanitized && !full()) return;
   EXPECT_LE(around.medianFirstLook, forward.medianFirstLook - 1.0) << "looking around should see the car at least 1 s earlier";
   EXPECT_GE(around.spedUp, (seeds * 6 + 9) / 10) << "looking around should mostly speed up (>= 60 %)";

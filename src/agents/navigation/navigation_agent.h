@@ -6,7 +6,9 @@
 //    corridor ahead of a walking actor is sent to the attention manager - immediate when its TTC
 //    is below attention.immediate_ttc, else a monitor request with probability
 //    attention.peripheral_monitor_probability (4.4.6) - and joins the aware list; one in the
-//    corridor near the centre of the gaze captures attention (an immediate glance);
+//    corridor near the centre of the gaze captures attention (an immediate glance), and so does,
+//    failing that, the nearest still one close ahead (TTC under attention.immediate_ttc) never
+//    looked at that lies beyond the periphery of a gaze turned away from the path;
 //  * collision detection only for the object the actor FIXATES (gaze.focus_object): the bearing
 //    at the fixation's start and now go to the constant-angle test (world/vision/
 //    collision_detector.h); a collision with positive TTC, confirmed by the two motions' miss
