@@ -6,6 +6,8 @@
 // over the occupied rectangle points at them, so a query's cells are found by indexing instead of
 // hashing (a 15 m query looks at 256 cells). Far-flung cells beyond the array's size cap are found
 // in the map.
+// Queries report in an order that follows the grid's filing history, not the frame's state (a
+// restore files objects anew): a caller whose result depends on the order sorts what it is given.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -29,22 +31,29 @@ class SpatialGrid {
   // Calls fn(id) once for every object whose footprint circle comes within `r` of `p`.
   template <class Fn>
   void within(glm::vec2 p, float r, Fn&& fn) const {
-    visitDisc(p, r, [](glm::vec2) { return true; }, fn);
+    visitDisc(p, r, [](int, int, const CellBox&) { return true; }, fn);
   }
   // Objects within `r` of `p` whose footprint lies (at least partly) within `halfAngleDeg` of
-  // the horizontal direction `dir` (unit, x,z). The order is not inCone's to promise (a cone visits
-  // fewer cells than the disc around it): its callers sort.
+  // the horizontal direction `dir` (unit, x,z).
   template <class Fn>
   void inCone(glm::vec2 p, glm::vec2 dir, float halfAngleDeg, float r, Fn&& fn) const {
     const Cone cone(p, dir, halfAngleDeg);
-    // A cone no wider than a half plane: a cell wholly behind the apex need not be looked in, since
-    // an object reported reaches into the half plane ahead and is filed in a cell there too.
+    // A cone no wider than a half plane: a cell wholly behind the apex need not be looked in. An
+    // object reported reaches into the half plane ahead, so it is filed in a cell there - or, when
+    // that cell lies beyond the query's box, in the box's last column or row towards `dir` (the
+    // cell it gives when moved into the box), which is always looked in.
     const float behind = -(0.70711f * cell_ + kStripSlack);
     const bool cull = halfAngleDeg <= 90.0f;
-    visitDisc(p, r, [&](glm::vec2 cc) { return !cull || glm::dot(cc - p, dir) >= behind; },
-              [&](uint32_t id) {
-                if (cone.accepts(entries_[id])) fn(id);
-              });
+    visitDisc(
+        p, r,
+        [&](int x, int z, const CellBox& box) {
+          if (!cull || x == (dir.x >= 0 ? box.x1 : box.x0) || z == (dir.y >= 0 ? box.z1 : box.z0)) return true;
+          const glm::vec2 cc((static_cast<float>(x) + 0.5f) * cell_, (static_cast<float>(z) + 0.5f) * cell_);
+          return glm::dot(cc - p, dir) >= behind;
+        },
+        [&](uint32_t id) {
+          if (cone.accepts(entries_[id])) fn(id);
+        });
   }
   // What inCone(p, dir, halfAngleDeg, r) reports, restricted to objects whose footprint centre lies
   // within the strip ahead of p: 0..`length` m along `dir` (unit), at most `halfWidth` m to either
@@ -52,8 +61,8 @@ class SpatialGrid {
   // that radius about any point within its radius of the centre still touches the strip, and a
   // point-sized object's minimum width counts). Only the cells near
   // the strip are visited: a corridor query along a 12 m path looks at a fraction of the cells of
-  // the half disc around it. Reports in the order of the cells (x, then z) each object is first
-  // met in.
+  // the half disc around it. As for every query, the order follows the grid's filing history, not
+  // the frame's state (a restore files objects anew): a caller whose result depends on it sorts.
   template <class Fn>
   void inStrip(glm::vec2 p, glm::vec2 dir, float length, float halfWidth, float halfAngleDeg, float r, Fn&& fn) const {
     const Cone cone(p, dir, halfAngleDeg);
@@ -136,7 +145,10 @@ class SpatialGrid {
   };
   static constexpr int64_t kMaxCellsPerObject = 1024;
   // Calls fn(id) once for every object whose footprint circle comes within r of p, looking only in
-  // the cells (by their centre) `keepCell` keeps; each object is filed in the cell of its centre.
+  // the cells of the query's box (x0..x1, z0..z1) that keepCell(x, z, box) keeps.
+  struct CellBox {
+    int x0, x1, z0, z1;
+  };
   template <class Keep, class Fn>
   void visitDisc(glm::vec2 p, float r, Keep&& keepCell, Fn&& fn) const {
     if (++stamp_ == 0) {
@@ -158,9 +170,10 @@ class SpatialGrid {
         for (uint32_t id : ids) test(id);
       return;
     }
+    const CellBox box{x0, x1, z0, z1};
     for (int x = x0; x <= x1; ++x)
       for (int z = z0; z <= z1; ++z) {
-        if (!keepCell(glm::vec2((static_cast<float>(x) + 0.5f) * cell_, (static_cast<float>(z) + 0.5f) * cell_))) continue;
+        if (!keepCell(x, z, box)) continue;
         if (const std::vector<uint32_t>* ids = cellAt(x, z))
           for (uint32_t id : *ids) test(id);
       }

@@ -108,6 +108,47 @@ TEST_F(GridFixture, WithinConeAndStripReportExactlyTheirObjectsOnce) {
   EXPECT_LT(stripHits, coneHits);
 }
 
+// The same check on finer grids and smaller queries, where an object's cells are often cut by the
+// query's box (the cone's culling of cells behind the apex must still find it).
+TEST_F(GridFixture, ConeAndStripHoldOnFinerGridsWithSmallQueries) {
+  for (float cellSize : {1.0f, 0.5f}) {
+    SpatialGrid g(cellSize);
+    for (uint32_t i = 0; i < items.size(); ++i)
+      if (items[i].present) g.update(i, items[i].c, items[i].r);
+    for (uint64_t q = 0; q < 2000; ++q) {
+      const glm::vec2 p(draw(20, q, -35, 35), draw(21, q, -35, 35));
+      const float yaw = draw(22, q, 0, 6.2831853f);
+      const glm::vec2 dir(std::sin(yaw), std::cos(yaw));
+      const float r = draw(23, q, 0.2f, 4), half = draw(24, q, 5, 95), length = draw(25, q, 0, 5), width = draw(26, q, 0, 1);
+      std::vector<uint32_t> cone, strip, wantCone, wantStrip;
+      g.inCone(p, dir, half, r, [&](uint32_t id) { cone.push_back(id); });
+      g.inStrip(p, dir, length, width, half, r, [&](uint32_t id) { strip.push_back(id); });
+      for (uint32_t i = 0; i < items.size(); ++i) {
+        if (!items[i].present || !inConeDef(items[i], p, dir, half, r)) continue;
+        wantCone.push_back(i);
+        if (inStripDef(items[i], p, dir, length, width)) wantStrip.push_back(i);
+      }
+      ASSERT_EQ(sorted(cone), wantCone) << "cell " << cellSize << " query " << q;
+      ASSERT_EQ(sorted(strip), wantStrip) << "cell " << cellSize << " query " << q;
+    }
+  }
+}
+
+// An object whose only cells inside the query's box lie behind the apex's line, reaching into the
+// cone beyond the box (a case a review found; the box's last row towards the direction is always
+// looked in).
+TEST(SpatialGrid, TheConeFindsAnObjectWhoseCellsInItsBoxAreAllBehind) {
+  SpatialGrid g(1.0f);
+  g.update(0, {1.579f, -1.001f}, 1.0f);
+  g.update(1, {20.5f, 20.5f}, 1.0f);  // occupied cells enough for the box to be walked cell by cell
+  const glm::vec2 p(-2.001f, 0.749f), dir = glm::normalize(glm::vec2(0.2f, 0.9798f));
+  const Item it{{1.579f, -1.001f}, 1.0f, true};
+  ASSERT_TRUE(inConeDef(it, p, dir, 90.0f, 3.0f));
+  std::vector<uint32_t> got;
+  g.inCone(p, dir, 90.0f, 3.0f, [&](uint32_t id) { got.push_back(id); });
+  EXPECT_EQ(got, std::vector<uint32_t>{0});
+}
+
 TEST_F(GridFixture, TheStripReachesAnObjectWhoseCentreCellIsFarFromTheApex) {
   // A large footprint whose centre lies off the strip's first metres but within its widened side:
   // found (it is filed in many cells; the one of its centre is visited).

@@ -463,9 +463,13 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
     int32_t blind = -1;  // the nearest unlooked obstacle close ahead in the corridor beyond the periphery
     float blindAlong = 1e30f;
     // The corridor's objects: the strip along the heading holds every one the tests below keep
-    // (a footprint's half width is at most its radius).
+    // (a footprint's half width is at most its radius). Judged in index order: the grid's order
+    // follows its filing history, which a restore changes, and the draws below must not.
+    corridor_.clear();
     world_.inStrip(glm::vec3(b.p.x, 0, b.p.y), glm::vec3(fwd.x, 0, fwd.y), reach, p.bodyRadius + kCorridorMargin, 90.0f, reach,
-                   [&](const PhysicalObject& o) {
+                   [&](const PhysicalObject& o) { corridor_.push_back(o.index()); });
+    std::sort(corridor_.begin(), corridor_.end());
+    auto visit = [&](const PhysicalObject& o) {
       if (o.index() == self || !obstacle(o)) return;
       const int32_t id = static_cast<int32_t>(o.index());
       const Footprint fp = objectFootprint(o);
@@ -516,7 +520,8 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
         central = id;
         centralAlong = along;
       }
-    });
+    };
+    for (uint32_t i : corridor_) visit(world_.object(i));
     // The nearest one in central vision is asked for (it counts as captured once it is fixated;
     // not while an immediate look holds the eyes, which would refuse it).
     if (central >= 0) {

@@ -198,6 +198,7 @@ class NavigationAgent final : public Agent {
   const Comm<double>* immediateTtc_;
   const Comm<double>* radius_;
   const Comm<double>* monitorProbability_;
+  std::vector<uint32_t> corridor_;  // path vision's scratch: the objects along the path this frame
   GazeSource gaze_{actor_};  // the eyes and gaze direction, found again at reset (read many times a frame)
   const Comm<int>* focusKind_ = nullptr;
   const Comm<int>* focusObject_ = nullptr;
