@@ -1064,17 +1064,28 @@ void NavigationAgent::replanAfterDetour() {
   std::vector<glm::vec2> pts(d.begin(), d.begin() + static_cast<long>(last) + 1);
   std::vector<int32_t> own(owners_.begin(), owners_.begin() + static_cast<long>(last) + 1);
   glm::vec2 from = d[last];
+  size_t prev = last;
   for (size_t i = last + 1; i < d.size(); ++i) {
     if (owners_[i] == kPlannerPoint) continue;
     const PlannedPath pp = planner_->findPath(from, d[i]);
-    if (pp.reached)
+    if (pp.reached) {
       for (size_t k = 1; k + 1 < pp.waypoints.size(); ++k) {
         pts.push_back(pp.waypoints[k]);
         own.push_back(kPlannerPoint);
       }
+    } else {
+      // No way from here (a detour point off the walkable floor, by a wall): keep the old planned
+      // points, which at least go round the static geometry the reactive agents now ignore.
+      for (size_t k = prev + 1; k < i; ++k)
+        if (owners_[k] == kPlannerPoint) {
+          pts.push_back(d[k]);
+          own.push_back(kPlannerPoint);
+        }
+    }
     pts.push_back(d[i]);
     own.push_back(owners_[i]);
     from = d[i];
+    prev = i;
   }
   setRoute(pts, own);
 }
