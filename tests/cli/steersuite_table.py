@@ -5,11 +5,14 @@ a Markdown table. Cases with more than --large agents are cut at --cut simulated
 except those named in --to-limit, which run to their time limit like the small ones. --keep DIR
 keeps each run's --results JSON (and the command's output) there; --from DIR prints the table from
 such a directory without running anything (for a run that was stopped part way: the cases not
-there are reported as not run).
+there are reported as not run). --seeds S ... also runs every small case (at most --large agents)
+with each of those scene seeds in both modes and prints the mean composite01 and its range over
+them: the attention mode's draws (monitor requests, undirected looks) change the outcome of the
+dense symmetric cases a lot from one seed to another.
 
 usage: tests/cli/steersuite_table.py BUILD/src/geppetto [--shared DIR] [--large N] [--cut S] [--jobs J]
                                      [--skip FILE ...] [--only FILE ...] [--to-limit FILE ...]
-                                     [--keep DIR | --from DIR]
+                                     [--keep DIR | --from DIR] [--seeds S ...]
 """
 import argparse, json, os, subprocess, sys, tempfile
 from concurrent.futures import ThreadPoolExecutor
@@ -26,6 +29,7 @@ ap.add_argument("--skip", nargs="*", default=[], help="file names (relative to t
 ap.add_argument("--to-limit", nargs="*", default=[], help="large cases (file names) run to their time limit, not cut")
 ap.add_argument("--keep", help="directory to keep each run's results JSON and output in")
 ap.add_argument("--from", dest="source", help="print the table from a --keep directory, running nothing")
+ap.add_argument("--seeds", nargs="*", type=int, default=[], help="scene seeds to run every small case with as well")
 a = ap.parse_args()
 root = os.path.join(a.shared, "steersuite", "testcases")
 files = sorted(f for f in os.listdir(root) if f.endswith(".xml") and f != "TestCaseSchema.xsd")
@@ -42,26 +46,30 @@ def agents(f):
     return n, float(out.split("limit: ")[1].split()[0])
 
 def one(job):
-    f, mode, n = job
-    res = os.path.join(tmp, f.replace("/", "_") + "." + mode + ".json")
+    f, mode, n, seed = job
+    res = os.path.join(tmp, f.replace("/", "_") + "." + mode + ("" if seed is None else ".s%d" % seed) + ".json")
     if a.source:
-        return (f, mode, json.load(open(res)) if os.path.exists(res) else {"error": "not run"})
+        return (f, mode, seed, json.load(open(res)) if os.path.exists(res) else {"error": "not run"})
     cmd = [a.geppetto, "steersuite", os.path.join(root, f), "--steering", mode, "--results", res]
+    if seed is not None: cmd += ["--seed", str(seed)]
     if n > a.large and f not in a.to_limit: cmd += ["--max-seconds", str(a.cut)]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if a.keep:
         with open(res[:-5] + ".out", "w") as o: o.write(p.stdout + p.stderr)
-    if p.returncode != 0: return (f, mode, {"error": p.stderr.strip().splitlines()[-1] if p.stderr else "exit %d" % p.returncode})
-    return (f, mode, json.load(open(res)))
+    if p.returncode != 0: return (f, mode, seed, {"error": p.stderr.strip().splitlines()[-1] if p.stderr else "exit %d" % p.returncode})
+    return (f, mode, seed, json.load(open(res)))
 
 counts, limits = {}, {}
 for f in files: counts[f], limits[f] = agents(f)
 # Cheapest cases first (agents x simulated seconds), both modes of a case one after the other, so
 # that a run stopped part way (see --keep) has the most cases.
 order = sorted(files, key=lambda f: counts[f] * (a.cut if counts[f] > a.large and f not in a.to_limit else limits[f]))
-jobs = [(f, m, counts[f]) for f in order for m in ("attention", "detour")]
+jobs = [(f, m, counts[f], None) for f in order for m in ("attention", "detour")]
+small = [f for f in order if counts[f] <= a.large]
+jobs += [(f, m, counts[f], s) for s in a.seeds for f in small for m in ("attention", "detour")]
 with ThreadPoolExecutor(a.jobs) as ex: results = list(ex.map(one, jobs))
-r = {(f, m): j for f, m, j in results}
+r = {(f, m): j for f, m, s, j in results if s is None}
+rs = {(f, m, s): j for f, m, s, j in results if s is not None}
 
 def cell(j):
     if "error" in j: return ("error: " + j["error"], "", "", "", "")
@@ -104,6 +112,32 @@ print()
 print("Wall time of the runs (stepping only): attention %.1f s, detour %.1f s." % (wall["attention"], wall["detour"]))
 missing = [f for f in files if "error" in r[(f, "attention")] or "error" in r[(f, "detour")]]
 if missing: print("Not run or failed in at least one mode: " + ", ".join(missing))
+
+if a.seeds:
+    print()
+    print("Small cases over the scene seeds %s: composite01 mean (min-max) and agents reached (mean):" % " ".join(map(str, a.seeds)))
+    print()
+    print("| case | agents | attention composite01 | reached | detour composite01 | reached |")
+    print("|---|---|---|---|---|---|")
+    ma = md = 0.0
+    within = complete = 0
+    for f in files:
+        if counts[f] > a.large: continue
+        row, means = [], []
+        for m in ("attention", "detour"):
+            js = [rs[(f, m, s)] for s in a.seeds if "error" not in rs[(f, m, s)]]
+            if len(js) < len(a.seeds):
+                row += ["error or not run in %d of %d" % (len(a.seeds) - len(js), len(a.seeds)), ""]
+                continue
+            c = [j["composite01"] for j in js]
+            means.append(sum(c) / len(c))
+            row += ["%.1f (%.1f-%.1f)" % (means[-1], min(c), max(c)), "%.1f/%d" % (sum(j["reached"] for j in js) / len(js), counts[f])]
+        print("| %s | %d | %s |" % (f, counts[f], " | ".join(row)))
+        if len(means) == 2:
+            ma += means[0]; md += means[1]; complete += 1; within += means[0] <= 1.2 * means[1]
+    print()
+    print("Sum of the mean composite01 over the %d small cases: attention %.1f, detour %.1f (ratio %.3f); "
+          "attention within 20%% of detour or better on %d of them." % (complete, ma, md, ma / md if md else float("nan"), within))
 
 # The issue's ten target cases: the attention actors all reach their goals with no more collisions
 # than DetourCrowd's.
