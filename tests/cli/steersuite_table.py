@@ -2,17 +2,18 @@
 """The results table of docs/steersuite.md (issue 11): runs every public SteerSuite test case
 (testcases/ and more/) with both steering modes through `geppetto steersuite --results` and prints
 a Markdown table. Cases with more than --large agents are cut at --cut simulated seconds (marked),
-except those named in --to-limit, which run to their time limit like the small ones. --keep DIR
-keeps each run's --results JSON (and the command's output) there; --from DIR prints the table from
-such a directory without running anything (for a run that was stopped part way: the cases not
+except those named in --to-limit, which run to their time limit like the small ones.
+--keep DIR keeps each run's --results JSON (and the command's output) there; with --resume, a run
+whose results are there already is not repeated (a stopped run is finished later by the same
+binary). --from DIR prints the table from such a directory without running anything (cases not
 there are reported as not run). --seeds S ... also runs every small case (at most --large agents)
-with each of those scene seeds in both modes and prints the mean composite01 and its range over
-them: the attention mode's draws (monitor requests, undirected looks) change the outcome of the
-dense symmetric cases a lot from one seed to another.
+with each of those scene seeds in both modes and prints the mean composite01 and its range: the
+attention mode's draws (monitor requests, undirected looks) change the outcome of the dense
+symmetric cases a lot from one seed to another.
 
 usage: tests/cli/steersuite_table.py BUILD/src/geppetto [--shared DIR] [--large N] [--cut S] [--jobs J]
                                      [--skip FILE ...] [--only FILE ...] [--to-limit FILE ...]
-                                     [--keep DIR | --from DIR] [--seeds S ...]
+                                     [--keep DIR [--resume] | --from DIR] [--seeds S ...]
 """
 import argparse, json, os, subprocess, sys, tempfile
 from concurrent.futures import ThreadPoolExecutor
@@ -29,6 +30,7 @@ ap.add_argument("--skip", nargs="*", default=[], help="file names (relative to t
 ap.add_argument("--to-limit", nargs="*", default=[], help="large cases (file names) run to their time limit, not cut")
 ap.add_argument("--keep", help="directory to keep each run's results JSON and output in")
 ap.add_argument("--from", dest="source", help="print the table from a --keep directory, running nothing")
+ap.add_argument("--resume", action="store_true", help="with --keep: runs whose results are already there are not run again")
 ap.add_argument("--seeds", nargs="*", type=int, default=[], help="scene seeds to run every small case with as well")
 a = ap.parse_args()
 root = os.path.join(a.shared, "steersuite", "testcases")
@@ -48,7 +50,8 @@ def agents(f):
 def one(job):
     f, mode, n, seed = job
     res = os.path.join(tmp, f.replace("/", "_") + "." + mode + ("" if seed is None else ".s%d" % seed) + ".json")
-    if a.source:
+    if a.source or (a.resume and os.path.exists(res)):
+        if a.resume and not a.source: print("resumed: " + res, file=sys.stderr)
         return (f, mode, seed, json.load(open(res)) if os.path.exists(res) else {"error": "not run"})
     cmd = [a.geppetto, "steersuite", os.path.join(root, f), "--steering", mode, "--results", res]
     if seed is not None: cmd += ["--seed", str(seed)]
