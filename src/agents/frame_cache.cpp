@@ -3,9 +3,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 namespace gp {
 namespace {
@@ -85,7 +82,7 @@ void codeAligned(std::vector<uint8_t>& out, const uint8_t* nw, const uint8_t* ba
 uint32_t segStart(std::span<const uint32_t> ends, size_t s) { return s == 0 ? 0 : ends[s - 1]; }
 
 void encode(std::vector<uint8_t>& out, std::span<const uint8_t> nw, std::span<const uint32_t> nEnds,
-            const std::vector<uint8_t>& base, std::span<const uint32_t> bEnds) {
+            std::span<const uint8_t> base, std::span<const uint32_t> bEnds) {
   const size_t k = nEnds.size();
   size_t s = 0;
   while (s < k) {
@@ -108,8 +105,8 @@ void encode(std::vector<uint8_t>& out, std::span<const uint8_t> nw, std::span<co
   }
 }
 
-void decode(std::vector<uint8_t>& out, const std::vector<uint8_t>& code, uint32_t rawSize,
-            const std::vector<uint8_t>& base, std::span<const uint32_t> bEnds) {
+void decode(std::vector<uint8_t>& out, std::span<const uint8_t> code, uint32_t rawSize,
+            std::span<const uint8_t> base, std::span<const uint32_t> bEnds) {
   out.resize(rawSize);
   Cursor c{code.data(), code.data() + code.size()};
   const size_t k = bEnds.size();
@@ -152,7 +149,9 @@ void decode(std::vector<uint8_t>& out, const std::vector<uint8_t>& code, uint32_
 }  // namespace
 
 FrameCache::FrameCache(size_t budgetBytes, int checkpointInterval)
-    : budget_(budgetBytes), interval_(checkpointInterval < 1 ? 1 : checkpointInterval) {}
+    : budget_(budgetBytes), interval_(checkpointInterval < 1 ? 1 : checkpointInterval) {
+  setBudget(budgetBytes, 0);
+}
 
 void FrameCache::resize(int frames) {
   dropFrom(frames);
@@ -161,7 +160,13 @@ void FrameCache::resize(int frames) {
 
 // What the allocator handed out for the entry, so the budget bounds the memory really held.
 size_t FrameCache::footprint(const Entry& e) const {
-  return e.data.capacity() + e.segEnds.capacity() * sizeof(uint32_t);
+  return CacheArena::rounded(e.size) + e.segEnds.capacity() * sizeof(uint32_t);
+}
+
+void FrameCache::setData(Entry& e, std::span<const uint8_t> bytes) {
+  e.data = arena_.allocate(bytes.size());
+  e.size = static_cast<uint32_t>(bytes.size());
+  if (!bytes.empty()) std::memcpy(e.data, bytes.data(), bytes.size());
 }
 
 void FrameCache::drop(int f) {
@@ -180,6 +185,7 @@ void FrameCache::drop(int f) {
   }
   bytes_ -= footprint(e);
   rawBytes_ -= e.rawSize;
+  arena_.release(e.data, e.size);
   e = Entry{};
   cached_.erase(f);
   evictable_.erase(f);
@@ -198,16 +204,16 @@ void FrameCache::store(int frame, std::span<const uint8_t> blob, int shownFrame,
   const int b = frame - frame % interval_;
   if (b != frame && has(b) && entries_[b].base < 0 && entries_[b].segEnds.size() == ends.size()) {
     code_.clear();
-    encode(code_, blob, ends, entries_[b].data, entries_[b].segEnds);
+    encode(code_, blob, ends, bytesOf(entries_[b]), entries_[b].segEnds);
     if (code_.size() < blob.size()) {
-      e.data.assign(code_.begin(), code_.end());  // exact size
+      setData(e, code_);  // exact size
       e.base = b;
       ++entries_[b].dependents;
       ++deltas_;
     }
   }
   if (e.base < 0) {
-    e.data.assign(blob.begin(), blob.end());
+    setData(e, blob);
     e.segEnds.assign(ends.begin(), ends.end());
   }
   bytes_ += footprint(e);
@@ -220,9 +226,9 @@ void FrameCache::store(int frame, std::span<const uint8_t> blob, int shownFrame,
 
 std::span<const uint8_t> FrameCache::view(int frame, std::vector<uint8_t>& scratch) const {
   const Entry& e = entries_[frame];
-  if (e.base < 0) return e.data;
+  if (e.base < 0) return bytesOf(e);
   const Entry& b = entries_[e.base];
-  decode(scratch, e.data, e.rawSize, b.data, b.segEnds);
+  decode(scratch, bytesOf(e), e.rawSize, bytesOf(b), b.segEnds);
   return scratch;
 }
 
@@ -245,6 +251,10 @@ int FrameCache::latestAtOrBefore(int frame) const {
 
 void FrameCache::setBudget(size_t bytes, int shownFrame) {
   budget_ = bytes;
+  // Evicted frames' pages are kept for the frames that replace them, up to an eighth of the
+  // budget; beyond that they go back to the system (the process held 1.6-2x the budget in the
+  // 1,000-actor crowd while freed memory was kept without bound).
+  arena_.setKeep(bytes ? bytes / 8 : size_t{256} << 20);
   enforce(shownFrame);
 }
 
@@ -261,20 +271,9 @@ void FrameCache::enforce(int shownFrame) {
     }
     const int lo = *evictable_.begin(), hi = *evictable_.rbegin();
     const int victim = std::abs(lo - shownFrame) >= std::abs(hi - shownFrame) ? lo : hi;
-    const size_t before = bytes_;
     drop(victim);
     ++evictions_;
-    freedSinceTrim_ += before - bytes_;
   }
-#if defined(__GLIBC__)
-  // Evicted frames leave holes of every size in the heap, which the allocator keeps: the process
-  // held 1.6-2x the budget in the 1,000-actor crowd. Handing the free pages back, once per budget's
-  // eighth evicted, keeps what the machine pays near what the cache holds.
-  if (freedSinceTrim_ > budget_ / 8) {
-    malloc_trim(0);
-    freedSinceTrim_ = 0;
-  }
-#endif
 }
 
 }  // namespace gp

@@ -19,6 +19,8 @@
 #include <span>
 #include <vector>
 
+#include "agents/cache_arena.h"
+
 namespace gp {
 
 class FrameCache {
@@ -55,7 +57,8 @@ class FrameCache {
 
  private:
   struct Entry {
-    std::vector<uint8_t> data;       // the whole blob, or its delta coding
+    uint8_t* data = nullptr;         // the whole blob, or its delta coding (in arena_)
+    uint32_t size = 0;               // bytes at data
     std::vector<uint32_t> segEnds;   // whole blobs only: segment end offsets
     uint32_t rawSize = 0;            // bytes of the decoded blob
     int32_t base = -1;               // the frame this is coded against; -1: whole
@@ -67,12 +70,15 @@ class FrameCache {
   void enforce(int shownFrame);
   void drop(int f);
 
+  std::span<const uint8_t> bytesOf(const Entry& e) const { return {e.data, e.size}; }
+  void setData(Entry& e, std::span<const uint8_t> bytes);
+
+  CacheArena arena_;  // before entries_: the entries' data lives in it
   std::vector<Entry> entries_;
   std::set<int> cached_;     // every cached frame
   std::set<int> evictable_;  // cached frames that are not checkpoints
   std::vector<uint8_t> code_;  // a delta being coded, reused (copied out at its exact size)
   size_t bytes_ = 0, rawBytes_ = 0, budget_ = 0, evictions_ = 0, deltas_ = 0;
-  size_t freedSinceTrim_ = 0;  // bytes evicted since the free pages were last handed back
   int interval_ = 16;
 };
 
