@@ -6,6 +6,15 @@
 #include <cassert>
 
 namespace gp {
+namespace {
+
+// Asks for the first four cache lines of an object (a comm: 150-250 bytes) ahead of its use.
+void prefetchObject(const void* p) {
+  const auto* b = static_cast<const char*>(p);
+  for (int line = 0; line < 4; ++line) __builtin_prefetch(b + 64 * line);
+}
+
+}  // namespace
 
 const char* phaseName(Phase p) {
   switch (p) {
@@ -45,6 +54,7 @@ Timeline::Timeline(const TimelineConfig& cfg)
 Timeline::~Timeline() {
   // Comms are destroyed with root_ (after agents); they must not call back into a dead host.
   dying_ = true;
+  agentsByName_.clear();
   agents_.clear();
   comms_.clear();
 }
@@ -54,6 +64,7 @@ Agent& Timeline::addAgent(std::unique_ptr<Agent> agent) {
   if (findAgent(agent->name())) throw Error("an agent named '" + agent->name() + "' already exists");
   agent->timeline_ = this;
   agent->index_ = static_cast<uint32_t>(agents_.size());
+  agentsByName_.emplace(agent->name(), agent.get());
   agents_.push_back(std::move(agent));
   structureChanged();
   return *agents_.back();
@@ -64,15 +75,15 @@ void Timeline::removeAgent(Agent& agent) {
   auto it = std::find_if(agents_.begin(), agents_.end(), [&](const auto& p) { return p.get() == &agent; });
   if (it == agents_.end()) return;
   for (CommBase* c : comms_) c->unsubscribe(agent);
+  agentsByName_.erase(agent.name());
   agents_.erase(it);
   for (size_t i = 0; i < agents_.size(); ++i) agents_[i]->index_ = static_cast<uint32_t>(i);
   structureChanged();
 }
 
 Agent* Timeline::findAgent(std::string_view name) const {
-  for (const auto& a : agents_)
-    if (a->name() == name) return a.get();
-  return nullptr;
+  const auto it = agentsByName_.find(name);
+  return it == agentsByName_.end() ? nullptr : it->second;
 }
 
 void Timeline::setLength(int frames) {
@@ -174,8 +185,15 @@ void Timeline::snapshotInto(std::vector<uint8_t>& blob, std::vector<uint32_t>* s
   auto cut = [&] {
     if (segmentEnds) segmentEnds->push_back(static_cast<uint32_t>(w.size()));
   };
-  for (const CommBase* c : stateful_) {
-    c->saveState(w);
+  // The comms lie wherever their bundles allocated them, 150-250 bytes each, and the walk through
+  // them was a cache miss per comm (three quarters of the snapshot's own time at 1,000 actors):
+  // fetching a few ahead overlaps the misses.
+  constexpr size_t kAhead = 8;
+  const auto fetch = prefetchObject;
+  const size_t nStateful = stateful_.size();
+  for (size_t i = 0; i < nStateful; ++i) {
+    if (i + kAhead < nStateful) fetch(stateful_[i + kAhead]);
+    stateful_[i]->saveState(w);
     cut();
   }
   // Keyed comms off their keys, as (index, state); the others' state is implied by their keys.
@@ -188,8 +206,9 @@ void Timeline::snapshotInto(std::vector<uint8_t>& blob, std::vector<uint32_t>* s
     keyed_[i]->saveState(w);
   }
   cut();
-  for (const auto& a : agents_) {
-    a->saveState(w);
+  for (size_t i = 0; i < agents_.size(); ++i) {
+    if (i + kAhead < agents_.size()) fetch(agents_[i + kAhead].get());
+    agents_[i]->saveState(w);
     cut();
   }
   if (blob.size() > UINT32_MAX) throw Error("a frame's state is larger than 4 GB");
@@ -205,7 +224,10 @@ void Timeline::load(int frame) {
     keyed_[i]->offKeysListed_ = false;
   }
   offKeys_.clear();
-  for (CommBase* c : stateful_) c->loadState(r, frame);
+  for (size_t i = 0; i < stateful_.size(); ++i) {
+    if (i + 8 < stateful_.size()) prefetchObject(stateful_[i + 8]);  // as in snapshotInto
+    stateful_[i]->loadState(r, frame);
+  }
   const uint32_t off = r.pod<uint32_t>();
   for (uint32_t k = 0; k < off; ++k) {
     const uint32_t i = r.pod<uint32_t>();

@@ -13,7 +13,9 @@
 //   with one key costs nothing per frame.
 // - Determinism: recomputation after any sequence of edits equals a fresh run, bit for bit, because
 //   the state of frame f-1 plus the keys fully determine frame f and randomness is keyed.
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "agents/agent.h"
@@ -126,6 +128,8 @@ class Timeline final : public CommHost, public RandomSource {
   int length_;
   uint64_t seed_;
   std::vector<std::unique_ptr<Agent>> agents_;
+  std::map<std::string, Agent*, std::less<>> agentsByName_;  // addAgent's duplicate check was a scan:
+                                                               // quadratic set-up for 1,000s of actors
   std::vector<Agent*> byPhase_[static_cast<int>(Phase::Count)];
   std::vector<CommBase*> comms_;
   std::vector<CommBase*> stateful_;    // continuous comms (their values are in every frame's blob)
