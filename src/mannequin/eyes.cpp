@@ -7,6 +7,28 @@
 
 namespace gp {
 
+namespace {
+
+// The head joint's transform in root space: forwardKinematics's products along the head's chain
+// only, in the same order (so the same bits), without the rest of the body or an allocation - this
+// runs for every actor every frame.
+RigidTransform headInRoot(const Skeleton& s, const Pose& pose, int head) {
+  int chain[64];
+  int n = 0;
+  int j = head;
+  for (; j >= 0 && n < 64; j = s[j].parent) chain[n++] = j;
+  if (j >= 0) return forwardKinematics(s, pose)[static_cast<size_t>(head)];  // a chain deeper than any body
+  RigidTransform t;
+  for (int k = n - 1; k >= 0; --k) {
+    const auto i = static_cast<size_t>(chain[k]);
+    const RigidTransform local{pose.rotation[i], pose.translation[i]};
+    t = k == n - 1 ? RigidTransform{} * local : t * local;
+  }
+  return t;
+}
+
+}  // namespace
+
 EyeAim aimEyes(const Skeleton& s, Pose& pose, const glm::vec3& pointIn, FixationSpace space, const RigidTransform& root,
                const EyeLimits& lim) {
   EyeAim out;
@@ -17,10 +39,8 @@ EyeAim aimEyes(const Skeleton& s, Pose& pose, const glm::vec3& pointIn, Fixation
   // The point in head coordinates.
   glm::vec3 p = pointIn;
   if (space != FixationSpace::Head) {
-    std::vector<RigidTransform> w;
-    forwardKinematics(s, pose, w);
     glm::vec3 pr = space == FixationSpace::World ? root.inverse().apply(pointIn) : pointIn;
-    p = w[static_cast<size_t>(head)].inverse().apply(pr);
+    p = headInRoot(s, pose, head).inverse().apply(pr);
   }
   for (int i = 0; i < 2; ++i) {
     if (eyes[i] < 0 || s[eyes[i]].parent != head) continue;

@@ -5,7 +5,9 @@
 // after the world's agents to a probe after the last navigation agent. The mannequin (Motion) and
 // the frame snapshot are reported separately as the whole frame's time.
 // Counters: us_per_actor_frame (navigation with attention), us_per_actor_frame_total (whole frame),
-// wall time; the same with _cpu, this thread's CPU time (what to compare on a loaded machine).
+// wall time; the same with _cpu, this thread's CPU time (what to compare on a loaded machine);
+// us_per_actor_frame_keep_cpu, the part of the whole frame after the last agent (the snapshot and
+// storing it in the cache).
 // Worlds keep the same density whatever the number of actors (the world grows with them).
 // GEPPETTO_BENCH_SMOKE=1 runs only the small sizes for a few frames.
 #include <benchmark/benchmark.h>
@@ -138,11 +140,12 @@ void run(benchmark::State& state, SceneDescription (*make)(int, bool, int)) {
   const bool gating = state.range(1) != 0;
   const int warm = smoke() ? 2 : 25, measured = smoke() ? 5 : 40;
   Simulation sim(make(actors, gating, warm + measured + 1));
-  Mark start, end;
+  Mark start, end, agentsDone;
   sim.timeline().add<Probe>("probe_start", Phase::World, &start);
   sim.timeline().add<Probe>("probe_end", Phase::Behaviour, &end);
+  sim.timeline().add<Probe>("probe_agents_done", Phase::Record, &agentsDone);  // added last: runs last
   for (int f = 0; f < warm; ++f) sim.timeline().goTo(f);
-  double nav = 0, total = 0, navCpu = 0, totalCpu = 0;
+  double nav = 0, total = 0, navCpu = 0, totalCpu = 0, keepCpu = 0;
   int64_t frames = 0;
   int f = warm;
   for (auto _ : state) {
@@ -160,6 +163,7 @@ void run(benchmark::State& state, SceneDescription (*make)(int, bool, int)) {
     total += std::chrono::duration<double>(t1 - t0).count();
     navCpu += end.cpu - start.cpu;
     totalCpu += c1 - c0;
+    keepCpu += c1 - agentsDone.cpu;
     ++frames;
     state.SetIterationTime(s);
   }
@@ -167,6 +171,7 @@ void run(benchmark::State& state, SceneDescription (*make)(int, bool, int)) {
   state.counters["us_per_actor_frame_total"] = frames ? 1e6 * total / static_cast<double>(frames * actors) : 0;
   state.counters["us_per_actor_frame_cpu"] = frames ? 1e6 * navCpu / static_cast<double>(frames * actors) : 0;
   state.counters["us_per_actor_frame_total_cpu"] = frames ? 1e6 * totalCpu / static_cast<double>(frames * actors) : 0;
+  state.counters["us_per_actor_frame_keep_cpu"] = frames ? 1e6 * keepCpu / static_cast<double>(frames * actors) : 0;
   state.counters["actors"] = actors;
   state.counters["gating"] = gating ? 1 : 0;
 }
@@ -174,6 +179,24 @@ void run(benchmark::State& state, SceneDescription (*make)(int, bool, int)) {
 void BM_NavigationForest(benchmark::State& state) { run(state, forest); }
 void BM_NavigationStreet(benchmark::State& state) { run(state, streets); }
 void BM_NavigationForestEdge(benchmark::State& state) { run(state, forestEdge); }
+
+// The frame snapshot alone (every stateful comm's and agent's state written out, as the cache
+// stores it each frame), on the street of 1,000 actors after 25 frames: the part of "keep" that
+// does not depend on the kernel's page handling, so variants of the snapshot compare cleanly.
+void BM_NavigationSnapshot(benchmark::State& state) {
+  const int actors = static_cast<int>(state.range(0));
+  Simulation sim(streets(actors, true, 27));
+  sim.timeline().goTo(smoke() ? 2 : 25);
+  size_t bytes = 0;
+  for (auto _ : state) {
+    const auto blob = sim.timeline().captureState();
+    bytes = blob.size();
+    benchmark::DoNotOptimize(blob.data());
+  }
+  state.counters["bytes_per_actor"] = static_cast<double>(bytes) / actors;
+  state.counters["us_per_actor"] = benchmark::Counter(static_cast<double>(actors), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_NavigationSnapshot)->Arg(smoke() ? 100 : 1000)->Unit(benchmark::kMicrosecond);
 
 // One iteration per measured frame.
 BENCHMARK(BM_NavigationForest)->Apply([](benchmark::internal::Benchmark* b) {

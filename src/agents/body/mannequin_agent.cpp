@@ -84,7 +84,7 @@ bool applyGaze(const Skeleton& s, Pose& pose, const RigidTransform& root, const 
   if (shoulder != 0) {
     // The torso turns under the arms: the hands keep where the clip put them (a reach still reaches
     // the can), the elbows bending in the plane through their old positions.
-    std::vector<RigidTransform> before, w;
+    thread_local std::vector<RigidTransform> before, w;  // scratch: every turned actor, every frame
     forwardKinematics(s, pose, before);
     twistTorso(s, pose, static_cast<float>(shoulder));
     forwardKinematics(s, pose, w);
