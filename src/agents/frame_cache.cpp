@@ -1,5 +1,6 @@
 #include "agents/frame_cache.h"
 
+#include <bit>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -57,6 +58,33 @@ size_t equalPrefix(const uint8_t* a, const uint8_t* b, size_t n) {
   return i;
 }
 
+// High bit of each byte of x set where that byte is zero, exactly (no false positives).
+uint64_t zeroBytes(uint64_t x) {
+  constexpr uint64_t k7f = 0x7f7f7f7f7f7f7f7fULL;
+  return ~(((x & k7f) + k7f) | x | k7f);
+}
+
+// The first j >= from, with j + 10 <= n, at which bytes j, j+1 and j+2 of a and b are all equal,
+// eight positions per step; or the first position the step could not look at. Poses change every
+// frame, so literals are long and a byte at a time was a third of storing a 1,000-actor frame.
+size_t skipToEqualTriple(const uint8_t* a, const uint8_t* b, size_t from, size_t n) {
+  size_t j = from;
+  if constexpr (std::endian::native == std::endian::little) {
+    auto eq = [&](size_t at) {
+      uint64_t x, y;
+      std::memcpy(&x, a + at, 8);
+      std::memcpy(&y, b + at, 8);
+      return zeroBytes(x ^ y);
+    };
+    while (j + 10 <= n) {
+      const uint64_t m = eq(j) & eq(j + 1) & eq(j + 2);  // bit 8k+7: bytes j+k..j+k+2 equal
+      if (m) return j + static_cast<size_t>(std::countr_zero(m)) / 8;
+      j += 8;
+    }
+  }
+  return j;
+}
+
 // Codes n new bytes against n base bytes as (unchanged, literal) pairs. A literal ends at three
 // equal bytes in a row (a shorter match costs more in run headers than it saves) or at the end.
 void codeAligned(std::vector<uint8_t>& out, const uint8_t* nw, const uint8_t* base, size_t n) {
@@ -64,7 +92,7 @@ void codeAligned(std::vector<uint8_t>& out, const uint8_t* nw, const uint8_t* ba
   while (i < n) {
     const size_t z = equalPrefix(nw + i, base + i, n - i);
     i += z;
-    size_t j = i;
+    size_t j = skipToEqualTriple(nw, base, i, n);
     while (j < n) {
       if (nw[j] == base[j]) {
         const size_t run = equalPrefix(nw + j, base + j, std::min<size_t>(3, n - j));

@@ -123,6 +123,54 @@ TEST(FrameCacheDelta, UnderABudgetEveryFrameLeftDecodes) {
   EXPECT_GT(left, 10u);
 }
 
+// Changes of every shape against the base: single bytes, runs of 1-3 equal bytes between changed
+// ones (where a literal must and must not end), changes at the very start and end, blob lengths
+// that are not multiples of 8: each frame reads back exactly, and a frame with few changes is
+// coded small (the literal scan did not swallow the unchanged bytes).
+TEST(FrameCacheDelta, ChangesOfEveryShapeRoundTripAndStaySmall) {
+  std::mt19937 rng(2024);
+  for (size_t len : {1u, 2u, 3u, 9u, 10u, 11u, 17u, 4099u}) {
+    FrameCache cache(0, 64);
+    cache.resize(64);
+    std::vector<uint8_t> base(len);
+    for (auto& b : base) b = static_cast<uint8_t>(rng());
+    std::vector<std::vector<uint8_t>> want(64);
+    for (int f = 0; f < 64; ++f) {
+      std::vector<uint8_t> b = base;
+      if (f > 0) {
+        const int kind = f % 4;
+        for (size_t k = 0; k < len; ++k) {
+          const bool change = kind == 0   ? rng() % 7 == 0                      // scattered
+                              : kind == 1 ? (k / (1 + rng() % 3)) % 2 == 0      // short alternations
+                              : kind == 2 ? (k == 0 || k + 1 == len)            // the two ends only
+                                          : (k % 8 < 5);                        // float-like: low bytes move
+          if (change) b[k] = static_cast<uint8_t>(b[k] + 1 + rng() % 255);
+        }
+      }
+      want[f] = b;
+      cache.store(f, b, f);
+    }
+    for (int f = 0; f < 64; ++f) ASSERT_EQ(cache.get(f), want[f]) << "length " << len << " frame " << f;
+    if (len == 4099) {
+      // Frame 2 changes two bytes: its delta is a few header bytes, not a copy of the blob.
+      FrameCache one(0, 64);
+      one.resize(3);
+      one.store(0, want[0], 0);
+      one.store(2, want[2], 2);
+      EXPECT_LT(one.bytes() - CacheArena::rounded(want[0].size()) - sizeof(uint32_t), 64u);
+      // One changed byte in every 16: each literal is that byte alone (three bytes of stream per
+      // change: two one-byte varints and the byte), so the delta is under 3.1 bytes per change.
+      std::vector<uint8_t> sparse = want[0];
+      for (size_t k = 5; k < sparse.size(); k += 16) sparse[k] ^= 0x41;
+      const size_t before = one.bytes();
+      one.store(1, sparse, 1);
+      const size_t delta = one.bytes() - before;
+      EXPECT_EQ(one.get(1), sparse);
+      EXPECT_LT(static_cast<double>(delta), 3.1 * static_cast<double>(sparse.size() / 16) + 16.0);
+    }
+  }
+}
+
 TEST(FrameCacheDelta, SegmentEndsMustCoverTheBlob) {
   FrameCache cache;
   cache.resize(2);
