@@ -269,6 +269,31 @@ TEST(WalkGenerator, StopsWithTheBodyOnTheCurvesEnd) {
   }
 }
 
+// Issue 11's slide (SteerSuite concentric-circles_500, agent116 at frame 8, moved to the origin):
+// the walk sets off with a detour point 0.7 m ahead and its goal 182 m on. The spline's segment to
+// the detour point loops 12 m back (its end tangent comes from the 182 m chord), the step planner's
+// Newton search failed on it and returned a footfall 9.4 m back, and the walk warped the body
+// towards it: 2 m in one 0.05 s frame, the planted foot dragged off the floor. Now every footfall
+// is one step from the last and the body moves at walking speed.
+TEST(WalkGenerator, ADetourPointCloseAheadOfAFarGoalIsWalkedWithoutASlide) {
+  WalkGenerator g(cycleOf(kWalks[0]));
+  g.start({{0.0f, 0.0f}, glm::radians(-6.7f)});
+  g.addDestination({-0.33f, 0.62f});
+  g.addDestination({-20.6f, 181.35f});
+  const WalkRun r = walk(g, 3.0f, 20.0f);
+  float step = 0.0f;
+  for (size_t i = 1; i < r.frames.size(); ++i) {
+    const glm::vec3 d = r.frames[i].root.translation - r.frames[i - 1].root.translation;
+    step = std::max(step, std::hypot(d.x, d.z));
+  }
+  std::printf("largest step %.3f m per frame\n", step);
+  EXPECT_LT(step, 0.2f);  // 1 m/s is 0.05 m per frame
+  EXPECT_LT(maxStanceDrift(r), 0.02f);
+  ASSERT_GE(r.planned.size(), 3u);
+  for (size_t k = 1; k < r.planned.size(); ++k)
+    EXPECT_LT(glm::length(r.planned[k] - r.planned[k - 1]), 2.0f * g.cycle().stepLength()) << "footfall " << k;
+}
+
 // The state round-trips: a generator loaded from a snapshot continues exactly as the original.
 TEST(WalkGenerator, SavedStateContinuesIdentically) {
   auto cyc = cycleOf(kWalks[0]);

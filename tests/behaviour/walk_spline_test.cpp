@@ -1,6 +1,7 @@
 // The Kochanek-Bartels path and the step planner's Newton search (thesis 6.2.1, Figure 6.3).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "agents/walking/step_planner.h"
@@ -66,6 +67,35 @@ TEST(WalkStepPlanner, NextFootfallIsOneStepAwayInAStraightLine) {
   EXPECT_LE(maxIt, 3);
   // About arc length / step length steps.
   EXPECT_NEAR(static_cast<float>(steps), s.arcLength(0, 4) / 0.6f, 2.0f);
+}
+
+// Issue 11's slide. Unevenly spaced points make the parameter's speed change a hundredfold between
+// segments, and Newton's steps, divided by it, can throw the search far along the curve. (1) A walker
+// 180 m from its goal (SteerSuite concentric-circles_500, agent116) walking round a neighbour by a
+// point 0.7 m ahead: the short segment to it, its tangent taken from the 180 m chord beside it,
+// loops 12 m behind the walker, and the search returned a point 9.4 m back on the loop. (2) Planner
+// points 3 cm apart beside a 1 m segment and a 140 m one (hallway-four-way-open): points 4.6 m on,
+// and the curve's end 169 m away. The walk warped the body towards those footfalls: metres in a few
+// frames. The footfall is one step from C(t), at the first such point along the curve.
+TEST(WalkStepPlanner, UnevenlySpacedPointsStillGiveAStepOfOneStepLength) {
+  const std::vector<std::vector<glm::vec2>> curves = {
+      {{10.33f, -90.93f}, {10.27f, -90.42f}, {9.94f, -89.80f}, {-10.33f, 90.93f}},
+      {{49.82f, -1.06f}, {49.36f, -1.28f}, {49.33f, -1.29f}, {48.29f, -1.31f}, {45.58f, -2.34f}, {44.65f, -3.40f},
+       {-98.0f, -4.0f}},
+      {{-2.97f, -70.74f}, {-2.50f, -70.94f}, {-2.42f, -70.96f}, {-2.40f, -70.62f}, {-4.49f, -61.93f}, {-4.54f, -60.90f},
+       {5.0f, 98.0f}}};
+  for (size_t k = 0; k < curves.size(); ++k) {
+    KochanekBartelsSpline s(curves[k]);
+    for (float t0 : {1.0f, 1.5f, 2.0f, 2.7f}) {
+      const float t = nextFootfallParameter(s, t0, 0.5f);
+      EXPECT_NEAR(glm::length(s.point(t) - s.point(t0)), 0.5f, 0.002f) << "curve " << k << " from t " << t0;
+      // The first such point: nothing on the curve before it is a step away.
+      float before = 0.0f;
+      for (int i = 0; i < 1000; ++i)
+        before = std::max(before, glm::length(s.point(t0 + (t - t0) * static_cast<float>(i) / 1000.0f) - s.point(t0)));
+      EXPECT_LT(before, 0.5f + 0.002f) << "curve " << k << " from t " << t0;
+    }
+  }
 }
 
 TEST(WalkStepPlanner, FootIsParallelToTheCurveBesideIt) {

@@ -39,7 +39,34 @@ float nextFootfallParameter(const KochanekBartelsSpline& s, float t, float sl, c
     tp = std::clamp(tp - (dp - sl) / sp, t, m);
   }
   if (iterations) *iterations = it;
-  return tp;
+  // Newton's answer is kept when it converged. It can fail where the points are unevenly spaced (each segment is one unit of parameter): the
+  // parameter's speed changes a hundredfold between a 3 cm segment (two planner points) and the
+  // 1 m one beside it, and a step divided by the small speed threw it to a point metres on, or to
+  // the curve's end 170 m away (SteerSuite hallway-four-way-open); a 0.7 m segment to a detour
+  // point before a goal 180 m on loops 12 m back, and it returned a point 9.4 m back on the loop
+  // (concentric-circles_500). The walk warps the body towards the planned foot, so the body slid
+  // metres in a few frames. Then the first parameter after t at sl from C(t) is found by marching
+  // along the curve (a fifth of a step at a time) and bisecting.
+  const float dp = glm::length(s.point(tp) - c);
+  if (std::fabs(dp - sl) <= tol) return tp;
+  float lo = t, hi = m;
+  for (float u = t; u < m;) {
+    const float h = std::clamp(0.2f * sl / std::max(s.speed(u), 1e-4f), 1e-4f, 0.25f);
+    const float v = std::min(m, u + h);
+    if (glm::length(s.point(v) - c) >= sl) {
+      lo = u;
+      hi = v;
+      break;
+    }
+    u = v;
+  }
+  for (int k = 0; k < 40; ++k) {
+    const float mid = 0.5f * (lo + hi);
+    const float dm = glm::length(s.point(mid) - c);
+    if (std::fabs(dm - sl) <= tol) return mid;
+    (dm < sl ? lo : hi) = mid;
+  }
+  return hi;
 }
 
 PlannedStep planStep(const KochanekBartelsSpline& s, float t, float sl, float side, float toeOut,
