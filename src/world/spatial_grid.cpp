@@ -63,13 +63,17 @@ std::vector<uint32_t>& SpatialGrid::cellForInsert(int x, int z) {
     ++outside_;
     return it->second;
   }
-  const int64_t mx = (x1 - x0) / 2 + 4, mz = (z1 - z0) / 2 + 4;
-  if ((x1 - x0 + 1 + 2 * mx) * (z1 - z0 + 1 + 2 * mz) <= kMaxDenseCells) {
-    x0 -= mx;
-    x1 += mx;
-    z0 -= mz;
-    z1 += mz;
+  // Near the cap, less room (halved until it fits) rather than none: with none, every walker
+  // stepping past the edge rebuilt the whole rectangle (2.7 MB at 1,000 actors on the streets).
+  int64_t mx = (x1 - x0) / 2 + 4, mz = (z1 - z0) / 2 + 4;
+  while ((mx > 0 || mz > 0) && (x1 - x0 + 1 + 2 * mx) * (z1 - z0 + 1 + 2 * mz) > kMaxDenseCells) {
+    mx /= 2;
+    mz /= 2;
   }
+  x0 -= mx;
+  x1 += mx;
+  z0 -= mz;
+  z1 += mz;
   constexpr int64_t lo = INT32_MIN, hi = INT32_MAX;
   rebuildDense(static_cast<int>(std::clamp(x0, lo, hi)), static_cast<int>(std::clamp(x1, lo, hi)),
                static_cast<int>(std::clamp(z0, lo, hi)), static_cast<int>(std::clamp(z1, lo, hi)));

@@ -160,5 +160,33 @@ TEST_F(GridFixture, TheStripReachesAnObjectWhoseCentreCellIsFarFromTheApex) {
   EXPECT_EQ(got, std::vector<uint32_t>{0});
 }
 
+
+// A world near the dense rectangle's size cap (about 560 x 600 cells) whose walkers keep stepping
+// past its edge: the rectangle grows by less room than usual instead of being rebuilt at each
+// step, and every query still reports exactly what a scan of the objects gives.
+TEST(SpatialGrid, WalkersLeavingAWorldNearTheSizeCapAreStillFound) {
+  SpatialGrid grid(1.0f);
+  std::vector<Item> items;
+  for (uint64_t i = 0; i < 400; ++i) {
+    Item it{{draw(11, i, -270, 280), draw(12, i, -290, 300)}, 0.3f, true};
+    items.push_back(it);
+    grid.update(static_cast<uint32_t>(i), it.c, it.r);
+  }
+  for (int step = 0; step < 60; ++step) {
+    for (uint64_t i = 0; i < 400; i += 7) {  // every seventh walks east, out of the first rectangle
+      items[i].c.x += 1.5f;
+      grid.update(static_cast<uint32_t>(i), items[i].c, items[i].r);
+    }
+    for (uint64_t q = 0; q < 6; ++q) {
+      const glm::vec2 p{draw(13, static_cast<uint64_t>(step) * 6 + q, -280, 380), draw(14, static_cast<uint64_t>(step) * 6 + q, -300, 310)};
+      std::vector<uint32_t> got, want;
+      grid.within(p, 40.0f, [&](uint32_t id) { got.push_back(id); });
+      for (uint32_t id = 0; id < items.size(); ++id)
+        if (glm::length(items[id].c - p) <= 40.0f + items[id].r) want.push_back(id);
+      ASSERT_EQ(sorted(got), want) << "step " << step << " query " << q;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gp
