@@ -49,13 +49,15 @@ def agents(f):
 
 def one(job):
     f, mode, n, seed = job
-    res = os.path.join(tmp, f.replace("/", "_") + "." + mode + ("" if seed is None else ".s%d" % seed) + ".json")
+    cut = n > a.large and f not in a.to_limit
+    res = os.path.join(tmp, f.replace("/", "_") + "." + mode + ("" if seed is None else ".s%d" % seed) +
+                       (".cut%g" % a.cut if cut else "") + ".json")
     if a.source or (a.resume and os.path.exists(res)):
         if a.resume and not a.source: print("resumed: " + res, file=sys.stderr)
         return (f, mode, seed, json.load(open(res)) if os.path.exists(res) else {"error": "not run"})
     cmd = [a.geppetto, "steersuite", os.path.join(root, f), "--steering", mode, "--results", res]
     if seed is not None: cmd += ["--seed", str(seed)]
-    if n > a.large and f not in a.to_limit: cmd += ["--max-seconds", str(a.cut)]
+    if cut: cmd += ["--max-seconds", str(a.cut)]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if a.keep:
         with open(res[:-5] + ".out", "w") as o: o.write(p.stdout + p.stderr)
