@@ -170,23 +170,23 @@ bool MotionPlayer::sample(float t, Pose& out) const {
     if (p.blendIn <= 0.0f || t - p.start >= p.blendIn) break;
   }
   if (first < 0) return false;
+  // Sampled straight into `out` (its buffers reused): this runs for every actor every frame.
   bool have = false;
-  Pose cur, tmp;
+  thread_local Pose tmp;
   for (size_t i = static_cast<size_t>(first); i < plays_.size(); ++i) {
     const ClipPlay& p = plays_[i];
     if (t < p.start || t >= p.stop) continue;
     const float clipTime = p.clip->startTime() + p.clipOffset + (t - p.start);
-    p.clip->sample(clipTime, tmp, p.mode);
     if (!have) {
-      cur = tmp;
+      p.clip->sample(clipTime, out, p.mode);
       have = true;
     } else {
+      p.clip->sample(clipTime, tmp, p.mode);
       float w = p.blendIn <= 0.0f ? 1.0f : std::clamp((t - p.start) / p.blendIn, 0.0f, 1.0f);
       w = w * w * (3 - 2 * w);
-      blendPoses(cur, tmp, w, cur);
+      blendPoses(out, tmp, w, out);
     }
   }
-  out = std::move(cur);
   return have;
 }
 
