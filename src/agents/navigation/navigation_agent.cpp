@@ -73,9 +73,11 @@ const Comm<T>* findComm(const CommBundle* b, const char* name) {
 }
 
 double num(const CommBase* c) {
-  if (c->type() == typeid(double)) return *static_cast<const Comm<double>*>(c)->ptr();
-  if (c->type() == typeid(int)) return *static_cast<const Comm<int>*>(c)->ptr();
-  if (c->type() == typeid(bool)) return *static_cast<const Comm<bool>*>(c)->ptr() ? 1.0 : 0.0;
+  // type() is virtual: asked once, not once per candidate (params() reads a dozen every frame).
+  const std::type_info& t = c->type();
+  if (t == typeid(double)) return *static_cast<const Comm<double>*>(c)->ptr();
+  if (t == typeid(int)) return *static_cast<const Comm<int>*>(c)->ptr();
+  if (t == typeid(bool)) return *static_cast<const Comm<bool>*>(c)->ptr() ? 1.0 : 0.0;
   return 0.0;
 }
 
@@ -442,8 +444,12 @@ NavigationAgent::Threat* NavigationAgent::findThreat(int32_t object) {
 // stays in the corridor), so an actor looking where it is going fixates what is in its way and one
 // looking around does not.
 void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
-  std::vector<int32_t> now;
-  std::vector<Captured> captured;
+  // Scratch kept between calls (cleared here, copied out at the end into members that keep their
+  // capacity): two fresh vectors per actor per frame were allocations on the hot path.
+  static thread_local std::vector<int32_t> now;
+  static thread_local std::vector<Captured> captured;
+  now.clear();
+  captured.clear();
   const float now_ = static_cast<float>(ctx.time);
   if (walker_.walking()) {
     const PlanarFrame b = walker_.body();
@@ -538,8 +544,8 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
   std::sort(captured.begin(), captured.end(), [](const Captured& a, const Captured& b) { return a.object < b.object; });
   entered_.clear();
   std::set_difference(now.begin(), now.end(), inPath_.begin(), inPath_.end(), std::back_inserter(entered_));
-  inPath_ = std::move(now);
-  captured_ = std::move(captured);
+  inPath_ = now;
+  captured_ = captured;
 }
 
 // How close the path the actor is walking (the walk generator's curve from where the body is, for
@@ -649,8 +655,8 @@ void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
     if (findThreat(static_cast<int32_t>(o.index()))) return;
     const Footprint fp = objectFootprint(o);
     const glm::vec2 r = fp.centre - b.p;
-    const glm::vec2 v = xz(seenVelocity(o)) - fwd * speed;
     if (glm::dot(r, fwd) <= 0) return;
+    const glm::vec2 v = xz(seenVelocity(o)) - fwd * speed;
     // The sweep can only come within reach if the footprint's circumcircle does: skip it when the
     // nearest approach of the centre, less that circle's radius, is clearly (1 mm) beyond reach.
     const float horizon = static_cast<float>(p.imminentTtc);
@@ -989,14 +995,17 @@ void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
     }
     // The walking agents track what was passed on to them: TTC from the current motions.
     const Footprint fp = objectFootprint(o);
-    const glm::vec2 r = fp.centre - walker_.body().p;
-    const glm::vec2 v = xz(seenVelocity(o)) - heading() * walkSpeed();
-    const float dist = std::max(0.0f, glm::length(r) - fp.halfWidthAlong(glm::length(r) > 1e-4f ? r / glm::length(r) : heading()) - p.bodyRadius);
+    // The body and the heading once (each call evaluates the walk cycle): nothing below moves the
+    // walker before decide().
+    const glm::vec2 bp = walker_.body().p, hd = heading();
+    const glm::vec2 r = fp.centre - bp;
+    const glm::vec2 v = xz(seenVelocity(o)) - hd * walkSpeed();
+    const float dist = std::max(0.0f, glm::length(r) - fp.halfWidthAlong(glm::length(r) > 1e-4f ? r / glm::length(r) : hd) - p.bodyRadius);
     const float closing = glm::length(r) > 1e-4f ? -glm::dot(r, v) / glm::length(r) : 0.0f;
     t.ttc = closing > 1e-4f ? dist / closing : 1e30f;
     if (t.kind == 1 && t.action == 0) {
       // Carrying on until the stop threshold - while the two are still on a collision course.
-      const Sweep a = sweep(fp, walker_.body().p, v, kHorizon);
+      const Sweep a = sweep(fp, bp, v, kHorizon);
       const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(o, p.clearance));
       if (a.distance <= p.bodyRadius + room) {
         // Carrying on for it, the actor looks at it again once its last confirmation is
