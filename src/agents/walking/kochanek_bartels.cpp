@@ -110,15 +110,25 @@ float KochanekBartelsSpline::nearestSearch(glm::vec2 p, float t0, float t1) cons
   t1 = std::clamp(std::isfinite(t1) ? t1 : m, 0.0f, m);
   if (t1 <= t0) return t0;
   const int n = std::max(8, static_cast<int>((t1 - t0) * 32.0f));
+  const size_t segs = pts_.size() - 1;
+  // point(t) written out here (the same operations in the same order, so the same bits): an
+  // out-of-line call with its emptiness and finiteness tests per sample, in a search that runs
+  // once per walking actor per frame. t is finite here (t0, t1 are); a last sample rounded past m
+  // is clamped as point() would.
   auto d2 = [&](float t) {
-    const glm::vec2 d = point(t) - p;
+    t = std::clamp(t, 0.0f, m);
+    const size_t i = std::min(static_cast<size_t>(t), segs - 1);
+    const float u = t - static_cast<float>(i);
+    const float u2 = u * u, u3 = u2 * u;
+    const glm::vec2 q = (2 * u3 - 3 * u2 + 1) * pts_[i] + (u3 - 2 * u2 + u) * out_[i] + (-2 * u3 + 3 * u2) * pts_[i + 1] +
+                        (u3 - u2) * in_[i + 1];
+    const glm::vec2 d = q - p;
     return glm::dot(d, d);
   };
   // A segment's curve lies in the convex hull of its Bezier points (p_i, p_i + out_i / 3,
   // p_i+1 - in_i+1 / 3, p_i+1), so a segment whose hull's bounding box is farther than the best
   // sample so far cannot hold a nearer one and its samples are skipped: the same samples win as
   // with every one taken (squared distances order as distances do), at a fraction of the cost.
-  const size_t segs = pts_.size() - 1;
   float best = t0, bd = 1e30f;
   size_t seg = segs;  // the segment whose box was last tested
   bool skip = false;
