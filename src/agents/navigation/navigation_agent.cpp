@@ -387,17 +387,20 @@ void NavigationAgent::applyRequest(const WalkRequest& r, const FrameContext&) {
   activate();
 }
 
-glm::vec2 NavigationAgent::heading() const {
-  // The direction of the path where the body is: the body's own yaw sways with each step by more
-  // than the collision test's "roughly the same bearing".
-  const KochanekBartelsSpline& s = walker_.path();
-  if (walker_.walking() && s.points().size() > 1) {
-    const glm::vec2 d = s.derivative(s.nearestParameter(walker_.body().p));
+// The direction of the path where the body is: the body's own yaw sways with each step by more
+// than the collision test's "roughly the same bearing". `body` is w.body() now (a caller that has
+// it passes it: each body() evaluates the walk cycle).
+static glm::vec2 headingOf(const WalkGenerator& w, const PlanarFrame& body) {
+  const KochanekBartelsSpline& s = w.path();
+  if (w.walking() && s.points().size() > 1) {
+    const glm::vec2 d = s.derivative(s.nearestParameter(body.p));
     const float l = glm::length(d);
     if (l > 1e-5f) return d / l;
   }
-  return rotateYaw({0, 1}, walker_.body().yaw);
+  return rotateYaw({0, 1}, body.yaw);
 }
+
+glm::vec2 NavigationAgent::heading() const { return headingOf(walker_, walker_.body()); }
 
 float NavigationAgent::walkSpeed() const {
   if (!walker_.walking()) return 0.0f;
@@ -453,7 +456,7 @@ void NavigationAgent::pathVision(const Params& p, const FrameContext& ctx) {
   const float now_ = static_cast<float>(ctx.time);
   if (walker_.walking()) {
     const PlanarFrame b = walker_.body();
-    const glm::vec2 fwd = heading(), left = leftOf(fwd);
+    const glm::vec2 fwd = headingOf(walker_, b), left = leftOf(fwd);
     const glm::vec3 eye = gaze_.eye(), gaze = gaze_.gazeDir();
     const glm::vec2 gazeFlat = xz(gaze);
     const float gazeLen = glm::length(gazeFlat);
@@ -592,8 +595,9 @@ void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx)
       if (glm::length(xz(ov)) >= kStillSpeed) return;
       const Footprint fp = objectFootprint(o);
       const float room = std::max(kMissMargin, kPersonalSpace * clearanceFor(o, p.clearance));
-      const float dist = glm::length(fp.centre - walker_.body().p);
-      if (dist > kPathLookahead || glm::dot(fp.centre - walker_.body().p, fwd) <= 0) return;
+      const glm::vec2 bp = walker_.body().p;
+      const float dist = glm::length(fp.centre - bp);
+      if (dist > kPathLookahead || glm::dot(fp.centre - bp, fwd) <= 0) return;
       const float c = pathClearance(walker_, fp, std::min(kPathLookahead, dist + 2.0f));
       if (c < 0 || c > p.bodyRadius + room) return;
       passOn(static_cast<int32_t>(o.index()), dist / std::max(speed, 0.1f), false, p, ctx);
@@ -647,7 +651,7 @@ void NavigationAgent::detectCollisions(const Params& p, const FrameContext& ctx)
 void NavigationAgent::imminentInPath(const Params& p, const FrameContext& ctx) {
   if (!walker_.walking()) return;
   const PlanarFrame b = walker_.body();
-  const glm::vec2 fwd = heading(), left = leftOf(fwd);
+  const glm::vec2 fwd = headingOf(walker_, b), left = leftOf(fwd);
   const float speed = walkSpeed();
   const uint32_t self = actor_.body().index();
   auto test = [&](const PhysicalObject& o) {
@@ -764,7 +768,7 @@ void NavigationAgent::passOn(int32_t object, float ttc, bool imminent, const Par
 void NavigationAgent::walkAround(Threat& t, const Params& p) {
   const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
   const PlanarFrame b = walker_.body();
-  const glm::vec2 fwd = heading();
+  const glm::vec2 fwd = headingOf(walker_, b);
   Footprint fp = objectFootprint(o);
   const glm::vec2 ov = xz(seenVelocity(o));
   // Where the two meet: the obstacle's footprint moved on along the heading to the time of closest
@@ -948,7 +952,7 @@ bool NavigationAgent::canPassInFront(const PhysicalObject& o, const Params& p) c
 bool NavigationAgent::passed(const Threat& t, const Params& p) const {
   const PhysicalObject& o = world_.object(static_cast<uint32_t>(t.object));
   const PlanarFrame b = walker_.body();
-  const glm::vec2 fwd = heading(), left = leftOf(fwd);
+  const glm::vec2 fwd = headingOf(walker_, b), left = leftOf(fwd);
   const Footprint fp = objectFootprint(o);
   const glm::vec2 r = fp.centre - b.p;
   const float along = glm::dot(r, fwd);
@@ -997,7 +1001,8 @@ void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
     const Footprint fp = objectFootprint(o);
     // The body and the heading once (each call evaluates the walk cycle): nothing below moves the
     // walker before decide().
-    const glm::vec2 bp = walker_.body().p, hd = heading();
+    const PlanarFrame body = walker_.body();
+    const glm::vec2 bp = body.p, hd = headingOf(walker_, body);
     const glm::vec2 r = fp.centre - bp;
     const glm::vec2 v = xz(seenVelocity(o)) - hd * walkSpeed();
     const float dist = std::max(0.0f, glm::length(r) - fp.halfWidthAlong(glm::length(r) > 1e-4f ? r / glm::length(r) : hd) - p.bodyRadius);
@@ -1237,7 +1242,7 @@ void NavigationAgent::lookAheadWhileCrossing() {
   if (!onIt && ahead) return;
   if (onIt) sendRequest(AttentionRequest::Purge, steppingOver_, false);
   const PlanarFrame b = walker_.body();
-  const glm::vec2 p = b.p + heading() * kCrossingLookAhead;
+  const glm::vec2 p = b.p + headingOf(walker_, b) * kCrossingLookAhead;
   AttentionRequest r;
   r.kind = AttentionRequest::Immediate;
   r.target = AttentionRequest::Location;
