@@ -132,9 +132,11 @@ float KochanekBartelsSpline::nearestSearch(glm::vec2 p, float t0, float t1) cons
   float best = t0, bd = 1e30f;
   size_t seg = segs;  // the segment whose box was last tested
   bool skip = false;
+  auto sampleAt = [&](int i) { return t0 + (t1 - t0) * static_cast<float>(i) / static_cast<float>(n); };
+  auto segmentOf = [&](float t) { return std::min(static_cast<size_t>(t), segs - 1); };
   for (int i = 0; i <= n; ++i) {
-    const float t = t0 + (t1 - t0) * static_cast<float>(i) / static_cast<float>(n);
-    const size_t sg = std::min(static_cast<size_t>(t), segs - 1);
+    const float t = sampleAt(i);
+    const size_t sg = segmentOf(t);
     if (sg != seg) {
       seg = sg;
       const glm::vec2 q[4] = {pts_[sg], pts_[sg] + out_[sg] / 3.0f, pts_[sg + 1] - in_[sg + 1] / 3.0f, pts_[sg + 1]};
@@ -143,7 +145,19 @@ float KochanekBartelsSpline::nearestSearch(glm::vec2 p, float t0, float t1) cons
       const glm::vec2 out = glm::max(glm::max(lo - p, p - hi), glm::vec2(0.0f));
       skip = glm::dot(out, out) > bd * 1.0001f + 1e-8f;
     }
-    if (skip) continue;
+    if (skip) {
+      // The rest of a skipped segment's samples are skipped too: go straight to the first sample
+      // beyond it (the sample parameters never fall as i rises, so "still in segment sg" holds for
+      // a run of i and a bisection finds its end) instead of stepping through them one at a time.
+      int lo = i + 1, hi = n + 1;
+      while (lo < hi) {
+        const int mid = lo + (hi - lo) / 2;
+        if (segmentOf(sampleAt(mid)) == sg) lo = mid + 1;
+        else hi = mid;
+      }
+      i = lo - 1;
+      continue;
+    }
     const float d = d2(t);
     if (d < bd) bd = d, best = t;
   }
