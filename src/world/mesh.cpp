@@ -373,7 +373,10 @@ void readOff(const std::string& path, const std::string& text, TriMesh& m) {
 }
 
 // Checks a PLY header before OpenMesh reads the file: the known format lines only, element counts
-// the file can hold, a bounded number of elements and properties.
+// the file can hold, a bounded number of elements and properties. An ASCII body is checked against
+// the header too (every value a finite number, every list count a whole number the rest of the file
+// can hold): OpenMesh's ASCII reader never returns from some malformed bodies (a face line with a
+// stray '-' in a number was found by fuzzing).
 void checkPlyHeader(const std::string& path, const std::string& text) {
   LineReader r{path, text};
   std::string_view line;
@@ -382,7 +385,12 @@ void checkPlyHeader(const std::string& path, const std::string& text) {
                                                       "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
   auto isType = [&](std::string_view t) { return std::find(types.begin(), types.end(), t) != types.end(); };
   int elements = 0, properties = 0;
-  bool format = false;
+  bool format = false, ascii = false;
+  struct Element {
+    long count = 0;
+    std::vector<bool> isList;  // per property
+  };
+  std::vector<Element> schema;
   while (true) {
     if (!r.next(line) || r.pos > 65536) r.fail("no 'end_header' in the first 64 KiB");
     const auto t = tokens(line);
@@ -393,22 +401,48 @@ void checkPlyHeader(const std::string& path, const std::string& text) {
       if (format || t.size() != 3 || (t[1] != "ascii" && t[1] != "binary_little_endian" && t[1] != "binary_big_endian") || t[2] != "1.0")
         r.fail("expected one 'format ascii|binary_little_endian|binary_big_endian 1.0'");
       format = true;
+      ascii = t[1] == "ascii";
     } else if (t[0] == "element") {
       if (t.size() != 3) r.fail("expected 'element NAME COUNT'");
       const long n = r.integer(t[2]);
       if (n < 0 || static_cast<size_t>(n) > text.size()) r.fail("element count " + std::to_string(n) + " does not fit in the file");
       if (++elements > 16) r.fail("more than 16 elements");
       properties = 0;
+      schema.push_back(Element{n, {}});
     } else if (t[0] == "property") {
       if (!elements) r.fail("a property before any element");
       const bool list = t.size() == 5 && t[1] == "list" && isType(t[2]) && isType(t[3]);
       if (!list && !(t.size() == 3 && isType(t[1]))) r.fail("expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
       if (++properties > 64) r.fail("more than 64 properties in an element");
+      schema.back().isList.push_back(list);
     } else {
       r.fail("unknown header line '" + std::string(t[0].substr(0, 20)) + "'");
     }
   }
   if (!format) r.fail("the header has no 'format' line");
+  if (!ascii) return;
+  // The body, value by value in the header's order.
+  std::vector<std::string_view> values;
+  size_t at = 0;
+  auto nextValue = [&](const char* what) {
+    while (at == values.size()) {
+      if (!r.next(line)) r.fail(std::string("the file ends where ") + what + " was expected");
+      values = tokens(line);
+      at = 0;
+    }
+    return values[at++];
+  };
+  for (const Element& e : schema)
+    for (long i = 0; i < e.count; ++i)
+      for (bool list : e.isList) {
+        if (!list) {
+          r.number(nextValue("a value"));
+          continue;
+        }
+        const long n = r.integer(nextValue("a list's count"));
+        if (n < 0 || static_cast<size_t>(n) > text.size() - r.pos + values.size()) r.fail("list count " + std::to_string(n) + " does not fit in the file");
+        for (long k = 0; k < n; ++k) r.number(nextValue("a list value"));
+      }
 }
 }  // namespace
 

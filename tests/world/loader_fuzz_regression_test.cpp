@@ -79,6 +79,18 @@ TEST_F(LoaderRegression, PlyMalformedHeader) {
   EXPECT_EQ(errorOf("d.ply", head + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "");
 }
 
+// OpenMesh's ASCII PLY reader never returned from a face line with a stray '-' inside a number
+// (session 7's CI fuzzing): the body is checked against the header first.
+TEST_F(LoaderRegression, PlyMalformedAsciiBody) {
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string m = errorOf("a.ply", head + "0 0 0\n1 0 0\n0 1 0\n0 0 1-3 0 2 1\n3 0 3 2\n3 1 2 0\n");
+  EXPECT_NE(m.find("a.ply:13: '1-3' is not a finite number"), std::string::npos) << m;
+  EXPECT_NE(errorOf("b.ply", head + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n-3 0 2 1\n").find("b.ply:14: list count -3"), std::string::npos);
+  EXPECT_NE(errorOf("c.ply", head + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n").find("the file ends"), std::string::npos);
+  EXPECT_EQ(errorOf("d.ply", head + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"), "");
+}
+
 // A glTF naming an accessor that does not exist threw std::out_of_range out of loadMesh.
 TEST_F(LoaderRegression, GltfIndexThatDoesNotExist) {
   const std::string doc = R"({"asset": {"version": "2.0"},
