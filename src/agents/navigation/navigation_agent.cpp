@@ -11,6 +11,7 @@
 #include "agents/navigation/shared_walk_cycle.h"
 #include "agents/timeline.h"
 #include "comms/error.h"
+#include "world/floor_plane.h"
 #include "world/scene_params.h"
 #include "world/vision/collision_detector.h"
 #include "world/vision/periphery.h"
@@ -57,8 +58,6 @@ constexpr float kRecapture = 1.0f;
 // long for it to go before starting again anyway (it may have stopped for good).
 constexpr float kYieldWait = 3.0f;
 
-glm::vec2 xz(glm::vec3 v) { return {v.x, v.z}; }
-glm::vec2 leftOf(glm::vec2 f) { return {f.y, -f.x}; }
 glm::quat yawQuat(float rad) { return glm::angleAxis(rad, glm::vec3(0, 1, 0)); }
 float yawOfQuat(const glm::quat& q) {
   const glm::vec3 f = q * glm::vec3(0, 0, 1);

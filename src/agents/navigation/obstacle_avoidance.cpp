@@ -4,13 +4,9 @@
 #include <cmath>
 
 #include "agents/walking/planar_frame.h"
+#include "world/floor_plane.h"
 
 namespace gp {
-
-namespace {
-glm::vec2 leftOf(glm::vec2 f) { return {f.y, -f.x}; }  // (0, 1) -> (1, 0): +x is the left of +z
-
-}  // namespace
 
 float Footprint::halfWidthAlong(glm::vec2 d) const {
   const glm::vec2 ax = rotateYaw({1, 0}, yaw), az = rotateYaw({0, 1}, yaw);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "comms/error.h"
+#include "world/floor_plane.h"
 #include "world/vision/oriented_box.h"
 
 namespace gp::vision {
@@ -15,8 +16,6 @@ namespace {
 constexpr float kMinHorizontal = 1e-3f;
 // The LOT fielder's desired position is reached in no less than this (s).
 constexpr float kMinReachTime = 0.02f;
-
-glm::vec2 xz(glm::vec3 v) { return {v.x, v.z}; }
 
 glm::vec2 unitOr(glm::vec2 v, glm::vec2 fallback) {
   const float l = glm::length(v);

@@ -4,13 +4,11 @@
 #include <cmath>
 
 #include "comms/error.h"
+#include "world/floor_plane.h"
 
 namespace gp::vision {
 
 namespace {
-
-glm::vec2 xz(glm::vec3 v) { return {v.x, v.z}; }
-glm::vec3 flat(glm::vec2 v) { return {v.x, 0.0f, v.y}; }
 
 void validate(const ViewerState& v, const char* what) {
   requireFinite(v.eye, what);
