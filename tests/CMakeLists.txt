@@ -25,6 +25,9 @@ if(bench_srcs AND NOT GEPPETTO_SANITIZE)
   add_executable(geppetto_bench ${bench_srcs})
   target_link_libraries(geppetto_bench PRIVATE gp_behaviour benchmark::benchmark_main)
   target_include_directories(geppetto_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Each benchmark file has its own small helpers of the same names (smoke, Probe, crowd): they
+  # are compiled one by one even in a unity build.
+  set_target_properties(geppetto_bench PROPERTIES UNITY_BUILD OFF)
   if(TARGET gp_gui)
     # The responsiveness benchmark drives the viewer's model (no window) in both compute modes.
     target_link_libraries(geppetto_bench PRIVATE gp_gui)

@@ -11,7 +11,7 @@
 namespace gp {
 namespace {
 
-const char* kScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 120, "seed": 11,
+const char* kBackgroundScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 120, "seed": 11,
   "objects": [{"id": "crate", "shape": {"box": [0.5, 0.5, 0.5]}, "position": [1, 0, 3], "features": {"interest": 0.7}},
               {"id": "ball", "shape": {"sphere": 0.2}, "position": [-1, 0.5, 4], "features": {"interest": 0.3}}],
   "actors": [{"id": "anna", "position": [0, 0, 0]}, {"id": "bob", "position": [2, 0, 0], "yaw": -30}]})";
@@ -40,11 +40,11 @@ bool waitUntil(const std::function<bool()>& f, double seconds = 20) {
 }
 
 TEST(BackgroundCompute, EditsDuringWorkerComputationGiveTheSameBitsAsComputingInline) {
-  Document inline_(parseSceneText(kScene, "s.json"));
+  Document inline_(parseSceneText(kBackgroundScene, "s.json"));
   for (int k = 0; k < 4; ++k) edits(inline_, k);
   const auto expected = allStates(inline_);
 
-  Document d(parseSceneText(kScene, "s.json"));
+  Document d(parseSceneText(kBackgroundScene, "s.json"));
   {
     BackgroundCompute bg(d, {});
     bg.lookAt(60);
@@ -62,7 +62,7 @@ TEST(BackgroundCompute, EditsDuringWorkerComputationGiveTheSameBitsAsComputingIn
 }
 
 TEST(BackgroundCompute, TheHookSeesTheLookedAtFrameOnceComputedAndRequestedFrames) {
-  Document d(parseSceneText(kScene, "s.json"));
+  Document d(parseSceneText(kBackgroundScene, "s.json"));
   std::vector<std::pair<int, int>> seen;  // (frame asked, frame the timeline shows)
   BackgroundCompute bg(d, [&](int f) { seen.emplace_back(f, d.sim().timeline().frame()); });
   bg.lookAt(40);
@@ -93,7 +93,7 @@ TEST(BackgroundCompute, TheHookSeesTheLookedAtFrameOnceComputedAndRequestedFrame
 }
 
 TEST(BackgroundCompute, HoldParksTheWorkerBetweenFrames) {
-  Document d(parseSceneText(kScene, "s.json"));
+  Document d(parseSceneText(kBackgroundScene, "s.json"));
   // Started held (a worker started free may compute many frames before a hold(true) arrives on a
   // loaded machine): nothing is computed until released.
   BackgroundCompute bg(d, {}, /*startHeld=*/true);

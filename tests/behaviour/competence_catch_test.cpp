@@ -13,15 +13,13 @@ using test::v3;
 
 constexpr float kBallRadius = 0.12f;
 
-SceneDescription scene(const char* name) { return loadScene(repoPath(std::string("assets/scenes/") + name)); }
-
 glm::vec3 ballCentre(const json& r) { return v3(r["objects"]["ball"]["position"]) + glm::vec3(0, kBallRadius, 0); }
 float handGap(const json& r, const char* actor, const char* hand) {
   return glm::length(v3(r["actors"][actor]["effectors"][hand]) - ballCentre(r)) - kBallRadius;
 }
 
 TEST(CompetenceCatch, AnAttentiveActorCatchesTheThrownBall) {
-  const auto d = test::runScene(scene("competence_catch.json"));
+  const auto d = test::runScene(test::shippedScene("competence_catch.json"));
   const int start = test::eventFrame(d, "competence_start", "kim");
   ASSERT_GT(start, 15) << "the competence starts only once the ball is thrown and close enough";
   // It started when the time to contact matched the motion's 1.2 s to its contact point.
@@ -40,10 +38,10 @@ TEST(CompetenceCatch, AnAttentiveActorCatchesTheThrownBall) {
 }
 
 TEST(CompetenceCatch, AnActorLookingTheOtherWayDoesNotCatchIt) {
-  const auto d = test::runScene(scene("competence_catch_unaware.json"));
+  const auto d = test::runScene(test::shippedScene("competence_catch_unaware.json"));
   EXPECT_EQ(test::eventFrame(d, "competence_start", "kim"), -1);
   // Nothing holds the ball: it flies past her and lands behind her (the attentive actor keeps it).
-  const auto caught = test::runScene(scene("competence_catch.json"));
+  const auto caught = test::runScene(test::shippedScene("competence_catch.json"));
   const int contact = test::eventFrame(caught, "competence_contact", "kim");
   ASSERT_GT(contact, 0);
   const json& last = d.back();
@@ -62,7 +60,7 @@ TEST(CompetenceCatch, AnActorLookingTheOtherWayDoesNotCatchIt) {
 // detector of 3.5.1 on the fixated ball): the same throw 2 m to her left is seen and looked at,
 // but its bearing changes, so she does not try to catch it.
 TEST(CompetenceCatch, ABallThatWillLandBesideHerIsNotReactedTo) {
-  const auto d = test::runScene(scene("competence_catch_wide.json"));
+  const auto d = test::runScene(test::shippedScene("competence_catch_wide.json"));
   EXPECT_EQ(test::eventFrame(d, "competence_start", "kim"), -1);
   int aware = 0, fixated = 0;
   for (const auto& r : d) {
@@ -77,7 +75,7 @@ TEST(CompetenceCatch, ABallThatWillLandBesideHerIsNotReactedTo) {
 }
 
 TEST(CompetenceShelf, LooksAtTheBallPickingItUpAndAtTheShelfPuttingItDown) {
-  const auto d = test::runScene(scene("competence_shelf.json"));
+  const auto d = test::runScene(test::shippedScene("competence_shelf.json"));
   const int start = test::eventFrame(d, "competence_start", "lee");
   ASSERT_EQ(start, 9);  // 0.3 s
   auto focusAt = [&](int f) {

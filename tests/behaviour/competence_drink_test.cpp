@@ -17,8 +17,6 @@ using test::v3;
 constexpr double kFps = 30;
 constexpr float kCanHalfHeight = 0.06f;  // m
 
-SceneDescription scene(const char* name) { return loadScene(repoPath(std::string("assets/scenes/") + name)); }
-
 glm::vec3 canCentre(const json& rec) {
   const json& c = rec["objects"]["can1"];
   return v3(c["position"]) + q4(c["orientation"]) * glm::vec3(0, kCanHalfHeight, 0);
@@ -28,7 +26,7 @@ int motionFrame(int start, double t) { return start + static_cast<int>(std::ceil
 
 // Shared run of the Figure 5.15 scene (the dump is the same for every test that reads it).
 const std::vector<json>& drinkDump() {
-  static const std::vector<json> d = test::runScene(scene("competence_drink.json"));
+  static const std::vector<json> d = test::runScene(test::shippedScene("competence_drink.json"));
   return d;
 }
 
@@ -124,7 +122,7 @@ TEST(CompetenceDrink, FriendMonitoredCanGlancedHeadStillWhileDrinking) {
 // with GEPPETTO_FULL=1.
 TEST(CompetenceDrink, ImmediateLookRatesFollowFirstSuccessWins) {
   const int seeds = std::getenv("GEPPETTO_FULL") ? 500 : 80;
-  const SceneDescription s = scene("competence_drink.json");
+  const SceneDescription s = test::shippedScene("competence_drink.json");
   const Competence c = loadCompetence(repoPath("motions/competences/drink.json"));
   const int start = 15;
   std::vector<int> frames;
@@ -166,7 +164,7 @@ TEST(CompetenceDrink, ImmediateLookRatesFollowFirstSuccessWins) {
 // Figure 5.16: an immediate look at the can as it is picked up, the friend monitored with glances,
 // facing forward with the head still while drinking.
 TEST(CompetenceDrink, Figure516ImmediateCanGlancedFriendFacingForward) {
-  const auto d = test::runScene(scene("competence_drink_look_forward.json"));
+  const auto d = test::runScene(test::shippedScene("competence_drink_look_forward.json"));
   const int start = test::eventFrame(d, "competence_start", "anna");
   ASSERT_EQ(start, 15);
   const json& a = d[static_cast<size_t>(start)]["actors"]["anna"];
@@ -202,7 +200,7 @@ TEST(CompetenceDrink, Figure517UndirectedTowardsTheFriendHeadFree) {
   double widest = 0;
   int nearFriend = 0, frames = 0;
   for (uint64_t seed : {1, 2, 3, 4}) {
-    const auto d = test::runScene(scene("competence_drink_undirected.json"), 0, seed);
+    const auto d = test::runScene(test::shippedScene("competence_drink_undirected.json"), 0, seed);
     const int start = test::eventFrame(d, "competence_start", "anna");
     ASSERT_EQ(start, 15);
     for (const auto& r : d) {
@@ -234,7 +232,7 @@ TEST(CompetenceDrink, Figure517UndirectedTowardsTheFriendHeadFree) {
 // Figure 5.18: without secondary actions the can stays on the counter and no requests are made,
 // but the motion is still adapted to the can.
 TEST(CompetenceDrink, Figure518NoSecondaryActions) {
-  const auto d = test::runScene(scene("competence_drink_bare.json"));
+  const auto d = test::runScene(test::shippedScene("competence_drink_bare.json"));
   const int start = test::eventFrame(d, "competence_start", "anna");
   ASSERT_EQ(start, 15);
   const glm::vec3 can = v3(d[0]["objects"]["can1"]["position"]);
@@ -257,7 +255,7 @@ namespace {
 // held comms' state mid-competence) are identical to the frames of a straight run.
 TEST(CompetenceDrink, RecomputedFramesFromASnapshotMatchAStraightRun) {
   const auto& straight = drinkDump();
-  Simulation sim(scene("competence_drink.json"));
+  Simulation sim(test::shippedScene("competence_drink.json"));
   sim.timeline().goTo(199);
   sim.timeline().invalidateFrom(90);  // mid-drink: the can is held, the head kept still
   for (int f : {150, 95, 60, 120, 199}) {

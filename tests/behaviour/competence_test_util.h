@@ -15,6 +15,8 @@
 namespace gp::test {
 
 inline std::string repoPath(const std::string& rel) { return std::string(GEPPETTO_SOURCE_DIR) + "/" + rel; }
+// A scene shipped in assets/scenes/, by file name.
+inline SceneDescription shippedScene(const char* name) { return loadScene(repoPath(std::string("assets/scenes/") + name)); }
 
 inline ParamConstraint fixedAt(double v) {
   ParamConstraint c;

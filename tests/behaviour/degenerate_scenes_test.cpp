@@ -68,13 +68,13 @@ constexpr int kManyObjects = 20'000;
 constexpr int kManyObjects = 100'000;
 #endif
 
-SceneDescription sceneFrom(const std::string& body, int frames = 50) {
+SceneDescription sceneWithBody(const std::string& body, int frames = 50) {
   return parseSceneText(R"({"format": "geppetto-scene/1", "fps": 25, "frames": )" + std::to_string(frames) + ", " + body + "}",
                         "degenerate.json");
 }
 
 TEST(DegenerateScenes, ZeroObjectsAndZeroActors) {
-  Simulation sim(sceneFrom(R"("objects": [], "actors": [])"));
+  Simulation sim(sceneWithBody(R"("objects": [], "actors": [])"));
   const auto rec = runToEnd(sim);
   EXPECT_TRUE(rec["objects"].empty());
   EXPECT_TRUE(rec["actors"].empty());
@@ -82,7 +82,7 @@ TEST(DegenerateScenes, ZeroObjectsAndZeroActors) {
 }
 
 TEST(DegenerateScenes, ActorAloneInAnEmptyWorld) {
-  Simulation sim(sceneFrom(R"("actors": [{"id": "anna", "destinations": [[0, 0, 5]]}])"));
+  Simulation sim(sceneWithBody(R"("actors": [{"id": "anna", "destinations": [[0, 0, 5]]}])"));
   const auto rec = runToEnd(sim);
   EXPECT_TRUE(rec["objects"].empty());
   ASSERT_TRUE(rec["actors"].contains("anna"));
@@ -112,7 +112,7 @@ TEST(DegenerateScenes, OneHundredThousandObjects) {
 }
 
 TEST(DegenerateScenes, ActorsAtTheSamePosition) {
-  Simulation sim(sceneFrom(R"("actors": [
+  Simulation sim(sceneWithBody(R"("actors": [
       {"id": "a", "position": [1, 0, 1], "destinations": [[1, 0, 5]]},
       {"id": "b", "position": [1, 0, 1], "destinations": [[1, 0, 5]]},
       {"id": "c", "position": [1, 0, 1], "yaw": 180,
@@ -124,7 +124,7 @@ TEST(DegenerateScenes, ActorsAtTheSamePosition) {
 TEST(DegenerateScenes, AnObjectAtTheActorsEye) {
   // A small ball where the eyes are (about 1.6 m up), looked at and monitored: the direction to it
   // is zero or nearly so.
-  Simulation sim(sceneFrom(R"("objects": [
+  Simulation sim(sceneWithBody(R"("objects": [
       {"id": "fly", "shape": {"sphere": 0.01}, "position": [0, 1.6, 0.05], "features": {"interest": 1}},
       {"id": "inside", "shape": {"box": [0.1, 0.1, 0.1]}, "position": [0, 0.9, 0]}],
     "actors": [{"id": "anna", "features": {"interest": 1},
@@ -136,13 +136,13 @@ TEST(DegenerateScenes, AnObjectAtTheActorsEye) {
 }
 
 TEST(DegenerateScenes, DestinationsOnTopOfEachOther) {
-  Simulation sim(sceneFrom(R"("actors": [{"id": "anna", "position": [0, 0, 0],
+  Simulation sim(sceneWithBody(R"("actors": [{"id": "anna", "position": [0, 0, 0],
       "destinations": [[0, 0, 0], [0, 0, 0], [3, 0, 3], [3, 0, 3], [3, 0, 3], [0, 0, 0]]}])"));
   runToEnd(sim);
 }
 
 TEST(DegenerateScenes, ADestinationInsideAnObstacle) {
-  Simulation sim(sceneFrom(R"("objects": [
+  Simulation sim(sceneWithBody(R"("objects": [
       {"id": "block", "shape": {"box": [4, 2, 4]}, "position": [0, 0, 6], "flags": ["avoid", "occluding"]}],
     "actors": [{"id": "anna", "destinations": [[0, 0, 6]]},
                {"id": "bob", "position": [0, 0, 6], "destinations": [[0, 0, 10]]}])"));
@@ -152,7 +152,7 @@ TEST(DegenerateScenes, ADestinationInsideAnObstacle) {
 TEST(DegenerateScenes, AnObstacleWiderThanTheWorld) {
   // Every position of a scene is within 1,000 km of the origin; this wall spans 2,000 km and
   // covers every actor.
-  Simulation sim(sceneFrom(R"("objects": [
+  Simulation sim(sceneWithBody(R"("objects": [
       {"id": "wall", "shape": {"box": [2000000, 3, 2000000]}, "position": [0, 0, 0], "flags": ["avoid", "occluding"]},
       {"id": "pole", "shape": {"cylinder": {"radius": 1000000, "height": 1}}, "position": [0, 0, 0], "flags": ["avoid"]}],
     "actors": [{"id": "anna", "destinations": [[10, 0, 10]],
@@ -163,7 +163,7 @@ TEST(DegenerateScenes, AnObstacleWiderThanTheWorld) {
 }
 
 TEST(DegenerateScenes, ASingleFrameScene) {
-  Simulation sim(sceneFrom(R"("objects": [{"id": "box", "shape": {"box": [1, 1, 1]}, "velocity": [1, 0, 0]}],
+  Simulation sim(sceneWithBody(R"("objects": [{"id": "box", "shape": {"box": [1, 1, 1]}, "velocity": [1, 0, 0]}],
     "actors": [{"id": "anna", "destinations": [[0, 0, 5]]}])", /*frames=*/1));
   runToEnd(sim);
 }

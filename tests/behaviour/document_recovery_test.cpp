@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 80, "seed": 3,
+const char* kRecoveryScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 80, "seed": 3,
   "objects": [{"id": "can", "shape": {"box": [0.1, 0.1, 0.1]}, "position": [1, 0, 2], "features": {"interest": 0.4}}],
   "actors": [{"id": "anna", "position": [0, 0, 0]}]})";
 
@@ -25,7 +25,7 @@ struct TempScene {
     fs::remove_all(dir);
     fs::create_directories(dir);
     file = dir / "shot.json";
-    std::ofstream(file) << kScene;
+    std::ofstream(file) << kRecoveryScene;
   }
   ~TempScene() { fs::remove_all(dir); }
 };
@@ -58,7 +58,7 @@ TEST(DocumentRecovery, AutosaveWritesOnlyWhenChangedAndAfterTheInterval) {
   EXPECT_TRUE(d->autosave(300.0, 30.0));
   // The scene file itself was never touched by autosave.
   std::ifstream in(t.file);
-  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), kScene);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), kRecoveryScene);
 }
 
 TEST(DocumentRecovery, AfterACrashTheRestoredDocumentGivesTheSameAnimation) {

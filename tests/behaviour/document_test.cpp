@@ -10,7 +10,7 @@
 namespace gp {
 namespace {
 
-const char* kScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 160, "seed": 7,
+const char* kDocumentScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 160, "seed": 7,
   "objects": [
     {"id": "can", "shape": {"cylinder": {"radius": 0.04, "height": 0.12}}, "position": [1, 0, 2],
      "features": {"interest": 0.4}, "colour": [0.8, 0.1, 0.1]},
@@ -18,7 +18,7 @@ const char* kScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 160,
      "keys": [{"time": 0, "position": [-20, 0, 10]}, {"time": 6, "position": [20, 0, 10]}]}],
   "actors": [{"id": "anna", "position": [0, 0, 0], "destinations": [[0, 0, 5]]}]})";
 
-std::unique_ptr<Document> makeDoc() { return std::make_unique<Document>(parseSceneText(kScene, "doc.json")); }
+std::unique_ptr<Document> makeDoc() { return std::make_unique<Document>(parseSceneText(kDocumentScene, "doc.json")); }
 
 // The timeline's state at each of `frames` (computing what is needed).
 std::vector<std::vector<uint8_t>> states(Document& d, const std::vector<int>& frames) {
@@ -184,7 +184,7 @@ TEST(Document, SaveWritesTheSceneAndASidecarThatOpenReadsBack) {
   const std::string path = (dir / "scene.json").string();
   std::vector<std::vector<uint8_t>> edited;
   {
-    Document d(parseSceneText(kScene, "doc.json"), path);
+    Document d(parseSceneText(kDocumentScene, "doc.json"), path);
     d.moveObject("can", 80, {1, 0, -2});
     d.setComm("actors.anna.attention.look_forward", 40, 0.2);
     d.addDestination("anna", {3, 0, 3});

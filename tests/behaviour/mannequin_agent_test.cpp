@@ -6,13 +6,13 @@
 
 #include "agents/body/mannequin_agent.h"
 #include "agents/scene/simulation.h"
+#include "scene_text_util.h"
 #include "mannequin/bvh.h"
 #include "mannequin/retarget.h"
 
 namespace gp {
 namespace {
 
-SceneDescription sceneFrom(const std::string& json) { return parseSceneText(json, "test.json"); }
 
 // Attention parameters that keep an attention manager (when there is one) from turning the head
 // and shoulders, for tests of the clip alone.

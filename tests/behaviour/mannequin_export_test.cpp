@@ -12,16 +12,16 @@
 #include "agents/body/scene_export.h"
 #include "mannequin/body_pose.h"
 #include "mannequin/bvh.h"
+#include "scene_text_util.h"
 
 namespace gp {
 namespace {
 
 namespace fs = std::filesystem;
 
-SceneDescription sceneFrom(const std::string& json) { return parseSceneText(json, "test.json"); }
 
 // Two actors (one turned and moved, playing drink; one looping catch from 0.4 s) and a keyed box.
-const char* kScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 60,
+const char* kExportScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 60,
   "objects": [{"id": "box", "shape": {"box": [0.3, 0.2, 0.3]}, "colour": [0.1, 0.6, 0.2],
                "keys": [{"time": 0, "position": [2, 0, 1]}, {"time": 2, "position": [3, 0.5, 1], "yaw": 90}]},
               {"id": "post", "shape": {"cylinder": {"radius": 0.05, "height": 1.2}}, "position": [-1, 0, 2]}],
@@ -42,7 +42,7 @@ std::vector<RigidTransform> simJoints(Simulation& sim, const std::string& actor,
 }
 
 TEST(MannequinExport, BvhOfAnActorImportsToTheSimulatedJointPositionsWithinATenthOfAMillimetre) {
-  Simulation sim(sceneFrom(kScene));
+  Simulation sim(sceneFrom(kExportScene));
   const Skeleton m = Skeleton::mannequin();
   for (const char* actor : {"anna", "ben"}) {
     SCOPED_TRACE(actor);
@@ -157,7 +157,7 @@ void checkModelAgainstSimulation(const tinygltf::Model& model, Simulation& sim) 
 }
 
 TEST(MannequinExport, GltfReimportedGivesTheSimulatedNodeTransforms) {
-  Simulation sim(sceneFrom(kScene));
+  Simulation sim(sceneFrom(kExportScene));
   const fs::path dir = tempDir();
   for (const char* name : {"scene.gltf", "scene.glb"}) {
     SCOPED_TRACE(name);
@@ -177,7 +177,7 @@ TEST(MannequinExport, GltfReimportedGivesTheSimulatedNodeTransforms) {
 }
 
 TEST(MannequinExport, AFailedGltfExportLeavesThePreviousFileWhole) {
-  Simulation sim(sceneFrom(kScene));
+  Simulation sim(sceneFrom(kExportScene));
   EXPECT_THROW(saveSceneGltf(sim, "/nonexistent_dir_for_test/scene.gltf"), Error);
 }
 
@@ -202,7 +202,7 @@ TEST(MannequinExport, TheKhronosValidatorReportsNoErrors) {
   if (std::system("node --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "Node.js is not installed";
   const std::string pkg = validatorPackage();
   if (pkg.empty()) GTEST_SKIP() << "gltf-validator is not installed (npm install --prefix BUILD/.npm gltf-validator)";
-  Simulation sim(sceneFrom(kScene));
+  Simulation sim(sceneFrom(kExportScene));
   const fs::path dir = tempDir();
   const fs::path script = dir / "validate.js";
   {

@@ -12,14 +12,14 @@
 namespace gp {
 namespace {
 
-const char* kScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 250, "seed": 9,
+const char* kOverlayScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 250, "seed": 9,
   "objects": [{"id": "crate", "shape": {"box": [0.8, 1.2, 0.8]}, "position": [0.2, 0, 5], "flags": ["avoid", "occluding"],
                "features": {"interest": 0.9}}],
   "actors": [{"id": "anna", "position": [0, 0, 0], "destinations": [[0, 0, 10], [3, 0, 14]],
               "requests": [{"time": 0.5, "kind": "immediate", "object": "crate", "glance": 0}]}]})";
 
 TEST(Overlays, EachOverlayShowsItsSource) {
-  Simulation sim(parseSceneText(kScene, "o.json"));
+  Simulation sim(parseSceneText(kOverlayScene, "o.json"));
   Actor& a = *sim.findActor("anna");
   const auto& nav = dynamic_cast<const NavigationAgent&>(*sim.timeline().findAgent("navigation.anna"));
   const PhysicalObject& crate = *sim.world().find("crate");

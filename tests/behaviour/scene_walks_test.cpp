@@ -12,12 +12,12 @@
 namespace gp {
 namespace {
 
-const char* kScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 300, "seed": 5,
+const char* kWalksScene = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 300, "seed": 5,
   "objects": [{"id": "can", "shape": {"box": [0.3, 0.8, 0.3]}, "position": [0, 0, 4]}],
   "actors": [{"id": "anna", "position": [0, 0, 0], "walks": [{"time": 1.0, "object": "can"}]}]})";
 
 TEST(SceneWalks, TheActorSetsOffAtTheCommandsTimeAndStopsBesideTheObject) {
-  Simulation sim(parseSceneText(kScene, "w.json"));
+  Simulation sim(parseSceneText(kWalksScene, "w.json"));
   Actor& a = *sim.findActor("anna");
   auto pos = [&](int f) {
     sim.timeline().goTo(f);
@@ -35,7 +35,7 @@ TEST(SceneWalks, TheActorSetsOffAtTheCommandsTimeAndStopsBesideTheObject) {
 }
 
 TEST(SceneWalks, AFloorPointWithAHeadingEndsFacingIt) {
-  SceneDescription s = parseSceneText(kScene, "w.json");
+  SceneDescription s = parseSceneText(kWalksScene, "w.json");
   s.actors[0].walks = {WalkToDesc{0.5, "", glm::vec3(2, 0, 3), 90.0}};
   Simulation sim(s);
   Actor& a = *sim.findActor("anna");
@@ -59,7 +59,7 @@ TEST(SceneWalks, ABadWalkIsRefusedNamingItAndACommandRoundTrips) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("exactly one of"), std::string::npos) << e.what();
   }
-  const SceneDescription s = parseSceneText(kScene, "w.json");
+  const SceneDescription s = parseSceneText(kWalksScene, "w.json");
   const SceneDescription back = parseScene(sceneToJson(s), "again.json");
   EXPECT_EQ(back.actors[0].walks, s.actors[0].walks);
 }

@@ -9,12 +9,12 @@
 #include <set>
 
 #include "agents/scene/simulation.h"
+#include "scene_text_util.h"
 #include "world/mesh.h"
 
 namespace gp {
 namespace {
 
-SceneDescription sceneFrom(const std::string& json) { return parseSceneText(json, "test.json"); }
 
 TEST(WorldMotion, KeyedObjectsAreExactlyAtTheirKeysAndMoveAtConstantVelocity) {
   Simulation sim(sceneFrom(R"({"format": "geppetto-scene/1", "fps": 25, "frames": 200,

@@ -18,6 +18,7 @@
 
 #include "comms/error.h"
 #include "world/scene_file.h"
+#include "temp_dir.h"
 
 namespace {
 
@@ -48,17 +49,7 @@ double nowSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string p = (fs::temp_directory_path() / "gp_save_kill_XXXXXX").string();
-    path = ::mkdtemp(p.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using gp::test::TempDir;
 
 TEST(SaveKill, KilledSavesLeaveTheOldOrTheNewSceneComplete) {
   const TempDir dir;

@@ -16,6 +16,7 @@
 #include "comms/error.h"
 #include "world/scene_file.h"
 #include "world/scene_params.h"
+#include "temp_dir.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -25,19 +26,7 @@ namespace {
 
 const fs::path kScenes = fs::path(GEPPETTO_SOURCE_DIR) / "assets" / "scenes";
 
-// A fresh empty folder under the system's temporary folder.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "gp_scene_test_XXXXXX").string();
-    path = ::mkdtemp(t.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::permissions(path, fs::perms::owner_all, ec);
-    fs::remove_all(path, ec);
-  }
-};
+using gp::test::TempDir;
 
 std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

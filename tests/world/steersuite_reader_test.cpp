@@ -78,7 +78,7 @@ const Expected kPublic[] = {
     {"more/testcase-0.xml", 20, 0, 0},
 };
 
-std::string errorOf(const std::string& xml) {
+std::string readError(const std::string& xml) {
   try {
     parseTestCase(xml, "case.xml");
   } catch (const gp::Error& e) {
@@ -192,39 +192,39 @@ TEST(SteersuiteReader, RandomFlagFollowsTheReadersRules) {
 
 TEST(SteersuiteReader, BadFilesNameTheFileLineAndReason) {
   // Malformed XML.
-  EXPECT_EQ(errorOf(std::string(kHeader) + "<agent>\n</agnt></SteerBenchTestCase>").rfind("case.xml:6: </agnt> closes <agent>", 0), 0u)
-      << errorOf(std::string(kHeader) + "<agent>\n</agnt></SteerBenchTestCase>");
-  EXPECT_NE(errorOf("<SteerBenchTestCase>\n<!-- never closed").find("case.xml:2: unterminated comment"), std::string::npos);
-  EXPECT_NE(errorOf(std::string(kHeader) + "\n").find("is not closed"), std::string::npos);
+  EXPECT_EQ(readError(std::string(kHeader) + "<agent>\n</agnt></SteerBenchTestCase>").rfind("case.xml:6: </agnt> closes <agent>", 0), 0u)
+      << readError(std::string(kHeader) + "<agent>\n</agnt></SteerBenchTestCase>");
+  EXPECT_NE(readError("<SteerBenchTestCase>\n<!-- never closed").find("case.xml:2: unterminated comment"), std::string::npos);
+  EXPECT_NE(readError(std::string(kHeader) + "\n").find("is not closed"), std::string::npos);
   // Wrong root, header not first.
-  EXPECT_NE(errorOf("<Other/>").find("case.xml:1: root element is <Other>"), std::string::npos);
-  EXPECT_NE(errorOf("<SteerBenchTestCase><agent/></SteerBenchTestCase>").find("<header> must be the first child"), std::string::npos);
+  EXPECT_NE(readError("<Other/>").find("case.xml:1: root element is <Other>"), std::string::npos);
+  EXPECT_NE(readError("<SteerBenchTestCase><agent/></SteerBenchTestCase>").find("<header> must be the first child"), std::string::npos);
   // Strictness: unknown elements at the top level, in header, agent, bounds, triples, obstacles...
-  EXPECT_NE(errorOf(std::string(kHeader) + "<wall/>\n</SteerBenchTestCase>").find("case.xml:5: unknown element <wall>"), std::string::npos);
-  EXPECT_NE(errorOf(std::string(kHeader) + "<obstacle><xmin>0</xmin><xmax>1</xmax><ymin>0</ymin><ymax>1</ymax><zmin>0</zmin><zmax>1</zmax><w>1</w></obstacle></SteerBenchTestCase>")
+  EXPECT_NE(readError(std::string(kHeader) + "<wall/>\n</SteerBenchTestCase>").find("case.xml:5: unknown element <wall>"), std::string::npos);
+  EXPECT_NE(readError(std::string(kHeader) + "<obstacle><xmin>0</xmin><xmax>1</xmax><ymin>0</ymin><ymax>1</ymax><zmin>0</zmin><zmax>1</zmax><w>1</w></obstacle></SteerBenchTestCase>")
                 .find("unknown element <w> inside <obstacle>"),
             std::string::npos);
-  EXPECT_NE(errorOf(std::string(kHeader) + "<obstacle><xmin>0</xmin><xmax>1</xmax><ymin>0</ymin><ymax>1</ymax><zmin>0</zmin></obstacle></SteerBenchTestCase>")
+  EXPECT_NE(readError(std::string(kHeader) + "<obstacle><xmin>0</xmin><xmax>1</xmax><ymin>0</ymin><ymax>1</ymax><zmin>0</zmin></obstacle></SteerBenchTestCase>")
                 .find("<obstacle> lacks <zmax>"),
             std::string::npos);
   // ... but unknown children of initialConditions and of a goal are ignored.
-  EXPECT_EQ(errorOf(std::string(kHeader) + agentXml("<mood>calm</mood>", "<state>x</state><flowType>y</flowType>") + "</SteerBenchTestCase>"), "");
+  EXPECT_EQ(readError(std::string(kHeader) + agentXml("<mood>calm</mood>", "<state>x</state><flowType>y</flowType>") + "</SteerBenchTestCase>"), "");
   // Triples: both forms, or neither, is an error; random must be true/false.
-  EXPECT_NE(errorOf(std::string(kHeader) + agentXml().replace(agentXml().find("<x>1</x>"), 8, "<random>true</random><x>1</x>") + "</SteerBenchTestCase>")
+  EXPECT_NE(readError(std::string(kHeader) + agentXml().replace(agentXml().find("<x>1</x>"), 8, "<random>true</random><x>1</x>") + "</SteerBenchTestCase>")
                 .find("gives both x/y/z and <random>"),
             std::string::npos);
-  EXPECT_NE(errorOf(std::string(kHeader) + agentXml("", "<random>yes</random>") + "</SteerBenchTestCase>").find("'yes' is neither 'true' nor 'false'"),
+  EXPECT_NE(readError(std::string(kHeader) + agentXml("", "<random>yes</random>") + "</SteerBenchTestCase>").find("'yes' is neither 'true' nor 'false'"),
             std::string::npos);
   // Missing values SteerSuite leaves undefined; bad numbers; bad version.
   std::string noRadius = agentXml();
   noRadius.erase(noRadius.find("<radius>0.5</radius>"), 20);
-  EXPECT_NE(errorOf(std::string(kHeader) + noRadius + "</SteerBenchTestCase>").find("case.xml:5: <initialConditions> lacks <radius>"), std::string::npos);
+  EXPECT_NE(readError(std::string(kHeader) + noRadius + "</SteerBenchTestCase>").find("case.xml:5: <initialConditions> lacks <radius>"), std::string::npos);
   std::string badNumber = agentXml();
   badNumber.replace(badNumber.find("1.3"), 3, "fast");
-  EXPECT_NE(errorOf(std::string(kHeader) + badNumber + "</SteerBenchTestCase>").find("'fast' is not a number"), std::string::npos);
+  EXPECT_NE(readError(std::string(kHeader) + badNumber + "</SteerBenchTestCase>").find("'fast' is not a number"), std::string::npos);
   std::string v2 = kHeader;
   v2.replace(v2.find("1.0"), 3, "2.0");
-  EXPECT_NE(errorOf(v2 + "</SteerBenchTestCase>").find("case.xml:2: version '2.0' is not one of"), std::string::npos);
+  EXPECT_NE(readError(v2 + "</SteerBenchTestCase>").find("case.xml:2: version '2.0' is not one of"), std::string::npos);
   // A file that does not exist.
   EXPECT_THROW(readTestCase("/nonexistent/case.xml"), gp::Error);
 }

@@ -17,7 +17,7 @@ using namespace gp::vision;
 
 namespace {
 
-constexpr float kEye = 1.6f;
+constexpr float kEyeHeight = 1.6f;
 
 int launches() {
   const char* full = std::getenv("GEPPETTO_FULL");
@@ -49,7 +49,7 @@ Stats run(uint64_t seed, float drag, const CatchParams& params, int n) {
   Stats s;
   for (int i = 0; i < n; ++i) {
     const float rho = drag < 0.0f ? static_cast<float>(0.001 + 0.009 * d.next()) : drag;
-    const CatchScenario sc = catchScenario(d.five(), rho, kEye);
+    const CatchScenario sc = catchScenario(d.five(), rho, kEyeHeight);
     EXPECT_LE(glm::length(glm::vec2(sc.fielderStart.x - sc.landing.x, sc.fielderStart.z - sc.landing.z)), 25.0f + 1e-3f);
     const CatchResult r = simulateCatch(sc.launch, sc.fielderStart, params);
     EXPECT_TRUE(std::isfinite(r.closestApproach) && std::isfinite(r.minDistance) && std::isfinite(r.turnBack) &&
@@ -74,7 +74,7 @@ TEST(VisionProjectile, FollowsTheClosedFormWithoutDragAndSlowsWithIt) {
   }
   // The example ball flies towards -z.
   EXPECT_LT(launchVelocity(l).z, -14.0f);
-  const auto free = descendingCrossing(l, kEye);
+  const auto free = descendingCrossing(l, kEyeHeight);
   ASSERT_TRUE(free.has_value());
   // Analytic: 1.5 + v_y t - g t^2 / 2 = 1.6.
   const float vy = 22.0f * std::sin(glm::radians(50.0f));
@@ -82,7 +82,7 @@ TEST(VisionProjectile, FollowsTheClosedFormWithoutDragAndSlowsWithIt) {
   EXPECT_NEAR(free->time, t, 1e-3f);
   Launch dragged = l;
   dragged.drag = 0.01f;
-  const auto slow = descendingCrossing(dragged, kEye);
+  const auto slow = descendingCrossing(dragged, kEyeHeight);
   ASSERT_TRUE(slow.has_value());
   EXPECT_LT(30.0f - slow->position.z, 0.8f * (30.0f - free->position.z));  // drag shortens the flight
   EXPECT_NEAR(glm::length(projectileAcceleration(glm::vec3(10, 0, 0), 0.01f, 9.81f) - glm::vec3(-1.0f, -9.81f, 0)), 0.0f, 1e-5f);
@@ -109,7 +109,7 @@ TEST(VisionCatch, LotKeepsTheOpticalTrajectoryLinear) {
   Draws d{3};
   std::vector<float> devPsi, devAlpha;
   for (int i = 0; i < 100; ++i) {
-    const CatchScenario sc = catchScenario(d.five(), 0.005f, kEye);
+    const CatchScenario sc = catchScenario(d.five(), 0.005f, kEyeHeight);
     const CatchResult r = simulateCatch(sc.launch, sc.fielderStart, lot());
     auto at = [&](float t) {
       return *std::find_if(r.path.begin(), r.path.end(), [&](const CatchSample& c) { return c.time >= t - 1e-6f; });
@@ -118,7 +118,7 @@ TEST(VisionCatch, LotKeepsTheOpticalTrajectoryLinear) {
     const glm::vec2 ref = glm::normalize(glm::vec2(e.ball.x - e.fielder.x, e.ball.z - e.fielder.z)), side(ref.y, -ref.x);
     auto tans = [&](const CatchSample& c) {
       const glm::vec2 h(c.ball.x - c.fielder.x, c.ball.z - c.fielder.z);
-      return glm::vec2((c.ball.y - kEye) / glm::length(h), glm::dot(h, side) / glm::dot(h, ref));
+      return glm::vec2((c.ball.y - kEyeHeight) / glm::length(h), glm::dot(h, side) / glm::dot(h, ref));
     };
     const float tEnd = r.crossingTime - 0.5f;
     const CatchSample last = at(tEnd);
@@ -145,7 +145,7 @@ TEST(VisionCatch, AMaximumSpeedBelowWhatTheLaunchNeedsMakesItMissAndSaySo) {
   Draws d{4};
   int limitedCaught = 0, roomyCaught = 0;
   for (int i = 0; i < 40; ++i) {
-    const CatchScenario sc = catchScenario(d.five(), 0.0f, kEye);
+    const CatchScenario sc = catchScenario(d.five(), 0.0f, kEyeHeight);
     const CatchResult free = simulateCatch(sc.launch, sc.fielderStart, lot());
     const float distance = glm::length(glm::vec2(sc.fielderStart.x - sc.landing.x, sc.fielderStart.z - sc.landing.z));
     if (distance < 3.0f) continue;  // too close to need any speed
