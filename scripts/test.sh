@@ -9,9 +9,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 jobs=$(nproc)
+# Unity builds (CMake joins up to 8 sources of a target into one compilation): most of a source's
+# compile time is the same headers (the standard library, GLM, OpenMesh, nlohmann/json, GoogleTest)
+# parsed again, and joined sources parse them once - the builds are most of CI's time.
+unity=(-DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8)
 
 echo "== build (Release)"
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release "${unity[@]}" >/dev/null
 cmake --build build/release -j"$jobs"
 echo "== tests (Release)"
 (cd build/release && ctest -j"$jobs" --output-on-failure --timeout 600)
@@ -19,7 +23,7 @@ echo "== tests (Release)"
 if [[ "${GEPPETTO_SKIP_SANITIZE:-0}" != 1 ]]; then
   echo "== build (clang, ASan + UBSan)"
   CC=clang CXX=clang++ cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug \
-    -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" -DGEPPETTO_SANITIZE=ON -DGEPPETTO_FUZZ=ON >/dev/null
+    -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" -DGEPPETTO_SANITIZE=ON -DGEPPETTO_FUZZ=ON "${unity[@]}" >/dev/null
   cmake --build build/sanitize -j"$jobs"
   echo "== tests (ASan + UBSan)"
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
