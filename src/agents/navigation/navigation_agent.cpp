@@ -57,6 +57,25 @@ constexpr float kRecapture = 1.0f;
 // s: stopped for an obstacle that stands still and has priority (goesFirst), the actor waits this
 // long for it to go before starting again anyway (it may have stopped for good).
 constexpr float kYieldWait = 3.0f;
+// Impatience in a jam (seekGap; beyond the thesis - issue 11's crowds, where every actor stood
+// stopped for another one that was itself stopped or detouring round a third, and the priority
+// rule for two does not untie rings of many). Project constants (the thesis gives none):
+// s, range 0.5..10, default 2: how long an actor stands stopped for an obstacle that is not about
+// to clear its path before it looks for a gap (about a pedestrian's wait before sidestepping).
+constexpr float kPatience = 2.0f;
+// fraction, 0..1, default 0.5: each stop's patience is kPatience x (1 + this x u), u a keyed draw
+// in [0, 1) (stream "patience"), so a ring of stopped actors does not move all on one frame.
+constexpr float kPatienceJitter = 0.5f;
+// s, default 1.5: an obstacle that will be out of the corridor within this (at its motion across
+// the heading) is about to clear the path: waiting for it goes on (a car or trolley crossing).
+constexpr float kClearsSoon = 1.5f;
+// The gap: headings at these angles (deg) from the way on are tried, right before left on a tie
+// (people keep right), each walked straight for kGapHorizon against the aware bodies' motions.
+constexpr float kGapAngles[] = {0.0f, -30.0f, 30.0f, -60.0f, 60.0f, -90.0f, 90.0f};
+constexpr float kGapHorizon = 3.0f;  // s
+constexpr float kGapMinTime = 1.0f;  // s: a heading clear for less than this is no gap (it waits on)
+constexpr float kGapLength = 2.0f;   // m: the gap point lies at most this far along the heading
+constexpr float kGapRoom = 0.05f;    // m: beyond the two bodies' edges, the gap's walk keeps this room
 
 glm::quat yawQuat(float rad) { return glm::angleAxis(rad, glm::vec3(0, 1, 0)); }
 float yawOfQuat(const glm::quat& q) {
@@ -141,6 +160,9 @@ constexpr float kPlannerMargin = 0.1f;  // m
 // The owner of a walker destination the global planner put in (a route point's is -1, a detour
 // point's the obstacle's index).
 constexpr int32_t kPlannerPoint = -2;
+// The owner of a point setRoute puts in to even out the chords (evenOut): dropped and put in afresh
+// whenever the route is set, so it never outlives the chords it was for.
+constexpr int32_t kEvenPoint = -3;
 
 // Navigation meshes built on this thread, shared by the actors that ask for the same one (every
 // actor of a scene builds it at frame 0: hundreds of identical builds in a SteerSuite crowd). Per
@@ -286,6 +308,9 @@ void NavigationAgent::reset() {
   stoppedFor_ = speedingFor_ = -1;
   steppingOver_ = -1;
   lastLanded_ = -1;
+  stoppedAt_ = -1;
+  patience_ = 0;
+  shuffleUntil_ = -1;
   // Default parameters: keyed comms have no value before frame 0 (the real ones are taken when a
   // step over begins), and the planner's bytes are part of the state.
   std::memset(stepBuf_, 0, sizeof stepBuf_);
@@ -335,10 +360,49 @@ void NavigationAgent::syncRoute() {
   if (owners_.size() > n) owners_.erase(owners_.begin(), owners_.begin() + static_cast<long>(owners_.size() - n));
 }
 
+// The walk generator's Kochanek-Bartels curve takes each point's tangent from both of its chords,
+// so a short chord followed by a long one (a detour point a metre away, then a goal 60 m on) gives
+// the near point a tangent of tens of metres, and the curve loops metres back before it goes on
+// (issue 11's crowds walked backwards for seconds). A chord more than kChordRatio times the one
+// before it (and over kChordSplit) is cut by points at distances growing by that ratio, which
+// leave the route's line unchanged (owner kEvenPoint).
+static constexpr float kChordRatio = 3.0f;
+static constexpr float kChordSplit = 3.0f;  // m
+static void evenOut(glm::vec2 from, const std::vector<glm::vec2>& pts, const std::vector<int32_t>& owners,
+             std::vector<glm::vec2>& outPts, std::vector<int32_t>& outOwners) {
+  outPts.clear();
+  outOwners.clear();
+  glm::vec2 prev = from;
+  float before = -1;  // the chord before (none for the first)
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (owners[i] == kEvenPoint) continue;  // put in afresh below
+    const glm::vec2 d = pts[i] - prev;
+    float len = glm::length(d);
+    if (before > 1e-3f && len > kChordSplit && len > kChordRatio * before) {
+      const glm::vec2 u = d / len;
+      float at = 0, last = before;
+      while (len - at > kChordRatio * last && len - at > kChordSplit) {
+        last *= kChordRatio - 1.0f;  // each chord twice the one before: the remainder stays within kChordRatio of it
+        at += last;
+        outPts.push_back(prev + u * at);
+        outOwners.push_back(kEvenPoint);
+      }
+      len -= at;
+    }
+    outPts.push_back(pts[i]);
+    outOwners.push_back(owners[i]);
+    before = len;
+    prev = pts[i];
+  }
+}
+
 void NavigationAgent::setRoute(const std::vector<glm::vec2>& pts, const std::vector<int32_t>& owners) {
   while (!walker_.destinations().empty()) walker_.removeDestination(static_cast<int>(walker_.destinations().size()) - 1);
-  for (const glm::vec2& p : pts) walker_.addDestination(p);
-  owners_ = owners;
+  static thread_local std::vector<glm::vec2> even;
+  static thread_local std::vector<int32_t> evenOwners;
+  evenOut(walker_.body().p, pts, owners, even, evenOwners);
+  for (const glm::vec2& p : even) walker_.addDestination(p);
+  owners_ = evenOwners;
 }
 
 void NavigationAgent::clearDetours(int32_t object) {
@@ -380,6 +444,7 @@ void NavigationAgent::applyRequest(const WalkRequest& r, const FrameContext&) {
   savedRoute_.clear();
   savedOwners_.clear();
   stoppedFor_ = speedingFor_ = -1;
+  stoppedAt_ = shuffleUntil_ = -1;
   setRoute(pts, own);
   planRoute();
   arrived_ = 0;
@@ -820,7 +885,7 @@ void NavigationAgent::walkAround(Threat& t, const Params& p) {
   if (!pts.empty()) {
     const float first = glm::dot(pts.front() - b.p, fwd);
     size_t k = 0;
-    while (k < rest.size() && restOwn[k] >= 0 && glm::dot(rest[k] - b.p, fwd) < first) ++k;
+    while (k < rest.size() && (restOwn[k] >= 0 || restOwn[k] == kEvenPoint) && glm::dot(rest[k] - b.p, fwd) < first) ++k;
     pts.insert(pts.begin(), rest.begin(), rest.begin() + static_cast<long>(k));
     own.insert(own.begin(), restOwn.begin(), restOwn.begin() + static_cast<long>(k));
     pts.insert(pts.end(), rest.begin() + static_cast<long>(k), rest.end());
@@ -913,7 +978,9 @@ void NavigationAgent::decide(Threat& t, const Params& p, const FrameContext& ctx
       t.announced |= 2;
       event(EventType::SpeedUpFor, t.object);
     }
-  } else if (t.imminent || (t.ttc < p.stopTtc && static_cast<float>(ctx.time) - t.reported <= kStaleJudgement)) {
+  } else if ((t.imminent || (t.ttc < p.stopTtc && static_cast<float>(ctx.time) - t.reported <= kStaleJudgement)) &&
+             static_cast<float>(ctx.time) >= shuffleUntil_) {
+    // (Not while walking to a gap: it was chosen clear of every body the actor is aware of.)
     stopFor(t);
   }
 }
@@ -977,6 +1044,135 @@ bool NavigationAgent::resumeFirst(Threat& t, const PhysicalObject& o, const Fram
   const uint32_t self = actor_.body().index();
   if (goesFirst(walker_.body().p, heading(), objectFootprint(o).centre, xz(f), self < o.index())) return true;
   return now - t.still >= kYieldWait;
+}
+
+// How long until the obstacle is out of the actor's path corridor at its motion across the
+// heading (s; 1e30 when it is not moving out of it).
+float NavigationAgent::clearsPathIn(const PhysicalObject& o, const Params& p) const {
+  const PlanarFrame b = walker_.body();
+  const glm::vec2 left = leftOf(headingOf(walker_, b));
+  const Footprint fp = objectFootprint(o);
+  const float lateral = glm::dot(fp.centre - b.p, left);
+  const float across = glm::dot(xz(seenVelocity(o)), left);
+  const float half = fp.halfWidthAlong(left) + p.bodyRadius + kCorridorMargin;
+  if (std::fabs(across) < kStillSpeed) return 1e30f;
+  // Out on the side it is moving to: from where it is, or from the far side when it crosses.
+  const float to = across > 0 ? half - lateral : half + lateral;
+  return std::max(0.0f, to) / std::fabs(across);
+}
+
+// Impatience (see kPatience): stopped for an obstacle that stays in the way, the actor looks for a
+// gap - of the headings kGapAngles round the way on, the one whose straight walk at the walk's
+// speed stays clear longest (up to kGapHorizon) of every body it is aware of, at their present
+// motions, and of the planner's walls - and walks to a point along it, then takes up its route
+// (planned again from there). No heading clear for kGapMinTime: it waits a new patience.
+void NavigationAgent::seekGap(const Params& p, const FrameContext& ctx) {
+  const float now = static_cast<float>(ctx.time);
+  if (stoppedFor_ < 0) {
+    stoppedAt_ = -1;
+    return;
+  }
+  if (walker_.walking()) return;  // still on its way to the stopping footfall
+  if (stoppedAt_ < 0) {
+    stoppedAt_ = now;
+    RandomStream rng = random("patience");
+    patience_ = kPatience * (1.0f + kPatienceJitter * static_cast<float>(rng.uniform()));
+    return;
+  }
+  if (now - stoppedAt_ < patience_) return;
+  const PhysicalObject& waited = world_.object(static_cast<uint32_t>(stoppedFor_));
+  if (clearsPathIn(waited, p) < kClearsSoon) return;
+  // The way on: to the first point of the saved route that is not right here.
+  const glm::vec2 at = walker_.body().p;
+  glm::vec2 way(0.0f);
+  for (const glm::vec2& q : savedRoute_)
+    if (glm::length(q - at) > 0.3f) {
+      way = glm::normalize(q - at);
+      break;
+    }
+  if (glm::length(way) < 0.5f) way = headingOf(walker_, walker_.body());
+  // The bodies it knows of: its aware list (gating on), or everything nearby (gating off).
+  const uint32_t self = actor_.body().index();
+  float speed = cycle_->speed() * static_cast<float>(p.speedModifier);
+  if (p.maxSpeed > 0) speed = std::min(speed, static_cast<float>(p.maxSpeed));
+  scratch_.clear();
+  if (p.gating) {
+    if (aware_ && aware_->hasValue())
+      for (int32_t i : *aware_->ptr())
+        if (i >= 0 && static_cast<size_t>(i) < world_.size()) scratch_.push_back(static_cast<uint32_t>(i));
+    scratch_.push_back(static_cast<uint32_t>(stoppedFor_));
+  } else {
+    world_.within(glm::vec3(at.x, 0, at.y), speed * kGapHorizon + 3.0f, [&](const PhysicalObject& o) { scratch_.push_back(o.index()); });
+  }
+  std::sort(scratch_.begin(), scratch_.end());
+  scratch_.erase(std::unique(scratch_.begin(), scratch_.end()), scratch_.end());
+  constexpr int kSteps = 15;
+  float bestTime = -1, bestAngle = 0;
+  for (float angle : kGapAngles) {
+    const glm::vec2 h = rotateYaw(way, glm::radians(angle));
+    float clear = kGapHorizon;
+    for (uint32_t i : scratch_) {
+      const PhysicalObject& o = world_.object(i);
+      if (i == self || !obstacle(o)) continue;
+      const Footprint fp = objectFootprint(o);
+      const glm::vec2 v = h * speed - xz(seenVelocity(o));
+      const float d0 = fp.distanceTo(at);
+      // Room kept: the body and kGapRoom; a body already closer than that (standing in contact)
+      // only counts when the walk goes deeper into it.
+      const float reach = std::min(p.bodyRadius + kGapRoom, d0 - 0.01f);
+      for (int k = 1; k <= kSteps; ++k) {
+        const float t = kGapHorizon * static_cast<float>(k) / kSteps;
+        if (t >= clear) break;
+        if (fp.distanceTo(at + v * t) < reach) {
+          clear = kGapHorizon * static_cast<float>(k - 1) / kSteps;
+          break;
+        }
+      }
+      if (clear <= 0) break;
+    }
+    if (planner_ && clear > 0) {
+      // The walls are the planner's: the straight walk must stay on its floor.
+      for (int k = 1; k <= kSteps; ++k) {
+        const float t = kGapHorizon * static_cast<float>(k) / kSteps;
+        if (t >= clear) break;
+        if (!planner_->walkable(at + h * speed * t)) {
+          clear = kGapHorizon * static_cast<float>(k - 1) / kSteps;
+          break;
+        }
+      }
+    }
+    if (clear > bestTime + 0.05f) {
+      bestTime = clear;
+      bestAngle = angle;
+    }
+  }
+  const float sl = std::max(0.3f, cycle_->stepLength());
+  const float length = std::min(kGapLength, bestTime * speed);
+  if (bestTime < kGapMinTime || length < sl) {
+    // No gap: wait another patience.
+    stoppedAt_ = now;
+    RandomStream rng = random("patience");
+    patience_ = kPatience * (1.0f + kPatienceJitter * static_cast<float>(rng.uniform()));
+    return;
+  }
+  const glm::vec2 gap = at + rotateYaw(way, glm::radians(bestAngle)) * length;
+  const int32_t o = stoppedFor_;
+  if (Threat* t = findThreat(o)) {
+    t->action = 0;  // judged again from the gap like any obstacle
+    t->still = -1;
+  }
+  std::vector<glm::vec2> pts{gap};
+  std::vector<int32_t> own{o};  // a detour point (replanAfterDetour plans the way on from it)
+  pts.insert(pts.end(), savedRoute_.begin(), savedRoute_.end());
+  own.insert(own.end(), savedOwners_.begin(), savedOwners_.end());
+  stoppedFor_ = -1;
+  stoppedAt_ = -1;
+  savedRoute_.clear();
+  savedOwners_.clear();
+  setRoute(pts, own);
+  replanAfterDetour();
+  shuffleUntil_ = now + length / std::max(speed, 0.1f);
+  event(EventType::Resume, o);
 }
 
 void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
@@ -1079,7 +1275,7 @@ void NavigationAgent::replanAfterDetour() {
   glm::vec2 from = d[last];
   size_t prev = last;
   for (size_t i = last + 1; i < d.size(); ++i) {
-    if (owners_[i] == kPlannerPoint) continue;
+    if (owners_[i] == kPlannerPoint || owners_[i] == kEvenPoint) continue;
     const PlannedPath pp = planner_->findPath(from, d[i]);
     if (pp.reached) {
       for (size_t k = 1; k + 1 < pp.waypoints.size(); ++k) {
@@ -1159,6 +1355,7 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
   if (active_) {
     pathVision(p, ctx);
     updateThreats(p, ctx);
+    seekGap(p, ctx);
     detectCollisions(p, ctx);
     imminentInPath(p, ctx);
   }
@@ -1377,6 +1574,9 @@ void NavigationAgent::saveState(StateWriter& w) const {
   w.pod(speedingFor_);
   w.pod(steppingOver_);
   w.pod(lastLanded_);
+  w.pod(stoppedAt_);
+  w.pod(patience_);
+  w.pod(shuffleUntil_);
   w.raw(stepBuf_, sizeof stepBuf_);
   w.raw(fieldBuf_, sizeof fieldBuf_);
   saveValue(w, stateText_);
@@ -1402,6 +1602,9 @@ void NavigationAgent::loadState(StateReader& r) {
   r.pod(speedingFor_);
   r.pod(steppingOver_);
   r.pod(lastLanded_);
+  r.pod(stoppedAt_);
+  r.pod(patience_);
+  r.pod(shuffleUntil_);
   r.raw(stepBuf_, sizeof stepBuf_);
   r.raw(fieldBuf_, sizeof fieldBuf_);
   loadValue(r, stateText_);

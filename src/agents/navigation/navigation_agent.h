@@ -37,6 +37,12 @@
 //    stopped for it (two walkers stopped for each other never see the other pass) is decided by
 //    priority (obstacle_avoidance.h goesFirst: the one nearer the crossing of their facing lines
 //    goes, a tie to the lower object index); the other waits for it to pass, or kYieldWait at most;
+//  * impatience (beyond the thesis; a crowd's jam, issue 11): an actor that has stood stopped for
+//    an obstacle longer than its patience (kPatience plus a keyed per-stop jitter) while that
+//    obstacle is not about to clear its path looks for a gap: of a few headings round the way on,
+//    the one whose straight walk stays clear longest of every body it is aware of (the aware list;
+//    with gating off, every body nearby) and of the planner's walls, and walks a short way along it
+//    before taking up its route again (seekGap);
 //  * gaze while navigating (6.4.3): a monitor request for an obstacle when it is first passed on
 //    (minimum distance 0.5 m, so the look ends as it is passed), an immediate gaze when stopping for
 //    it, a purge of its requests as the crossing of a step over starts (and a gaze ahead along the
@@ -160,6 +166,8 @@ class NavigationAgent final : public Agent {
   void updateThreats(const Params& p, const FrameContext& ctx);
   bool passed(const Threat& t, const Params& p) const;
   bool resumeFirst(Threat& t, const PhysicalObject& o, const FrameContext& ctx);
+  void seekGap(const Params& p, const FrameContext& ctx);
+  float clearsPathIn(const PhysicalObject& o, const Params& p) const;
   void event(EventType type, int32_t object, double value = NAN);
   void sendRequest(AttentionRequest::Kind kind, int32_t object, bool glance);
   void publish(const WalkFrame& f, const FrameContext& ctx);
@@ -224,6 +232,9 @@ class NavigationAgent final : public Agent {
   int32_t active_ = 0, face_ = 0, arrived_ = 0, wasWalking_ = 0, stoppedFor_ = -1, speedingFor_ = -1;
   int32_t steppingOver_ = -1;            // the obstacle being stepped over, or -1
   int32_t lastLanded_ = -1;              // the foot that landed last frame, or -1
+  float stoppedAt_ = -1;                 // s, scene time the actor stopped for stoppedFor_ (-1 not stopped)
+  float patience_ = 0;                   // s, how long it waits there before looking for a gap (seekGap)
+  float shuffleUntil_ = -1;              // s, walking to a gap: no stop for another obstacle until then
   alignas(Fielding) unsigned char fieldBuf_[sizeof(Fielding)] = {};
   Fielding& fielding() { return *reinterpret_cast<Fielding*>(fieldBuf_); }
   // The step-over planner (step_over.h), kept in zeroed storage and snapshot by memcpy: it is
