@@ -244,8 +244,8 @@ std::string readAll(const std::string& path) {
 }
 
 // Splits a line into whitespace-separated tokens, dropping a '#' comment.
-std::vector<std::string_view> tokens(std::string_view line) {
-  if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+// The whitespace-separated words of a line (PLY: '#' is no comment there).
+std::vector<std::string_view> words(std::string_view line) {
   std::vector<std::string_view> t;
   size_t i = 0;
   while (i < line.size()) {
@@ -256,6 +256,12 @@ std::vector<std::string_view> tokens(std::string_view line) {
     i = j;
   }
   return t;
+}
+
+// The words of an OBJ or OFF line, without its '#' comment.
+std::vector<std::string_view> tokens(std::string_view line) {
+  if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+  return words(line);
 }
 
 struct LineReader {
@@ -380,7 +386,7 @@ void readOff(const std::string& path, const std::string& text, TriMesh& m) {
 void checkPlyHeader(const std::string& path, const std::string& text) {
   LineReader r{path, text};
   std::string_view line;
-  if (!r.next(line) || tokens(line) != std::vector<std::string_view>{"ply"}) r.fail("a PLY file starts with the line 'ply'");
+  if (!r.next(line) || words(line) != std::vector<std::string_view>{"ply"}) r.fail("a PLY file starts with the line 'ply'");
   static const std::vector<std::string_view> types = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
                                                       "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
   auto isType = [&](std::string_view t) { return std::find(types.begin(), types.end(), t) != types.end(); };
@@ -393,7 +399,7 @@ void checkPlyHeader(const std::string& path, const std::string& text) {
   std::vector<Element> schema;
   while (true) {
     if (!r.next(line) || r.pos > 65536) r.fail("no 'end_header' in the first 64 KiB");
-    const auto t = tokens(line);
+    const auto t = words(line);
     if (t.empty()) r.fail("an empty line in the header");
     if (t[0] == "end_header" && t.size() == 1) break;
     if (t[0] == "comment" || t[0] == "obj_info") continue;
@@ -427,7 +433,7 @@ void checkPlyHeader(const std::string& path, const std::string& text) {
   auto nextValue = [&](const char* what) {
     while (at == values.size()) {
       if (!r.next(line)) r.fail(std::string("the file ends where ") + what + " was expected");
-      values = tokens(line);
+      values = words(line);
       at = 0;
     }
     return values[at++];

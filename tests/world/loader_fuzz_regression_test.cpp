@@ -91,6 +91,20 @@ TEST_F(LoaderRegression, PlyMalformedAsciiBody) {
   EXPECT_EQ(errorOf("d.ply", head + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"), "");
 }
 
+// OpenMesh's PLY reader never returned from a header whose end_header line went on
+// ("end_header#ices0", session 9's CI fuzzing): our check had taken the '#' for a comment, as in OBJ.
+TEST_F(LoaderRegression, PlyEndHeaderWithMoreOnItsLine) {
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string m = errorOf("a.ply", head + "end_header#ices0\n" + body);
+  EXPECT_NE(m.find("a.ply:9: unknown header line 'end_header#ices0'"), std::string::npos) << m;
+  EXPECT_NE(errorOf("b.ply", head + "end_header # done\n" + body).find("b.ply:9:"), std::string::npos);
+  EXPECT_NE(errorOf("c.ply", "ply\nformat ascii 1.0 # text\n" + head.substr(std::string("ply\nformat ascii 1.0\n").size()) + "end_header\n" + body).find("c.ply:2:"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("d.ply", head + "end_header\n" + body), "");
+}
+
 // A glTF naming an accessor that does not exist threw std::out_of_range out of loadMesh.
 TEST_F(LoaderRegression, GltfIndexThatDoesNotExist) {
   const std::string doc = R"({"asset": {"version": "2.0"},
