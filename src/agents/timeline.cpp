@@ -211,6 +211,7 @@ void Timeline::snapshotInto(std::vector<uint8_t>& blob, std::vector<uint32_t>* s
     agents_[i]->saveState(w);
     cut();
   }
+  w.finish();
   if (blob.size() > UINT32_MAX) throw Error("a frame's state is larger than 4 GB");
 }
 

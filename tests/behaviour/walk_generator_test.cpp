@@ -305,6 +305,7 @@ TEST(WalkGenerator, SavedStateContinuesIdentically) {
   std::vector<uint8_t> blob;
   StateWriter w(blob);
   g.save(w);
+  w.finish();
   WalkGenerator h(cyc);
   StateReader rd(blob.data(), blob.size());
   h.load(rd);

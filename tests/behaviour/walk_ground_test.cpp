@@ -79,6 +79,7 @@ TEST(WalkGround, StateRoundTrips) {
   std::vector<uint8_t> blob;
   StateWriter w(blob);
   g.save(w);
+  w.finish();
   Ground h;
   StateReader r(blob.data(), blob.size());
   h.load(r);

@@ -298,6 +298,7 @@ TEST(CommState, TypesWithTheirOwnSaveAreWrittenFieldByField) {
   std::vector<uint8_t> blob;
   StateWriter w(blob);
   saveValue(w, v);
+  w.finish();
   EXPECT_EQ(blob.size(), 4u + 2 * 9u);  // count + two (1 + 8) records: no padding written
   for (uint8_t byte : blob) EXPECT_NE(byte, 0xab);
   std::vector<Padded> back;
@@ -305,5 +306,26 @@ TEST(CommState, TypesWithTheirOwnSaveAreWrittenFieldByField) {
   loadValue(r, back);
   EXPECT_EQ(back, (std::vector<Padded>{{1, 2}, {3, 4}}));
 }
+TEST(CommState, AWriterAppendsAfterWhatTheBlobHeldAndTrimsWhenFinished) {
+  // The writer grows the blob ahead of its writes in large steps: the bytes must still come out
+  // in order after the blob's old contents, across several steps, with nothing after them.
+  std::vector<uint8_t> blob = {7, 8, 9};
+  {
+    StateWriter w(blob);
+    for (uint32_t i = 0; i < 50'000; ++i) w.pod<uint32_t>(i * 2654435761u);
+    const uint8_t tail[5] = {1, 2, 3, 4, 5};
+    w.raw(tail, 5);
+    EXPECT_EQ(w.size(), 3u + 50'000u * 4u + 5u);
+  }
+  ASSERT_EQ(blob.size(), 3u + 50'000u * 4u + 5u);
+  StateReader r(blob.data(), blob.size());
+  EXPECT_EQ(r.pod<uint8_t>(), 7);
+  EXPECT_EQ(r.pod<uint8_t>(), 8);
+  EXPECT_EQ(r.pod<uint8_t>(), 9);
+  for (uint32_t i = 0; i < 50'000; ++i) ASSERT_EQ(r.pod<uint32_t>(), i * 2654435761u) << i;
+  for (uint8_t k = 1; k <= 5; ++k) EXPECT_EQ(r.pod<uint8_t>(), k);
+  EXPECT_TRUE(r.atEnd());
+}
+
 }  // namespace
 }  // namespace gp
