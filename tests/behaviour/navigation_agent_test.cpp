@@ -78,6 +78,45 @@ TEST(NavigationAgent, WalkRequestReplacesThePathAndFacesTheEndHeading) {
   EXPECT_TRUE(recs.back()["actors"]["anna"]["walk"]["arrived"].get<bool>());
 }
 
+// A stand-in for a script: writes one value to a comm at a given frame.
+template <class T>
+class WriteAt final : public Agent {
+ public:
+  WriteAt(Comm<T>& c, int frame, T v) : Agent("test.write_at"), c_(c), frame_(frame), v_(v) {}
+  Phase phase() const override { return Phase::Behaviour; }
+  void advanceFrame(const FrameContext& ctx) override {
+    if (ctx.frame == frame_) c_.set(v_);
+  }
+
+ private:
+  Comm<T>& c_;
+  int frame_;
+  T v_;
+};
+
+TEST(NavigationAgent, APlaceWritePutsTheBodyThereStandingWithItsPathDropped) {
+  // Walking to (0, 20), written at frame 60 (by an agent of the same phase, so the navigation agent
+  // may read it in the next frame): put at (30, -5), it stands there from then on and never walks
+  // again (the rest of its path is gone).
+  Simulation sim(openScene(R"(, "destinations": [[0, 0, 20]])", 160));
+  auto& place = sim.timeline().root().child("actors").child("anna").child("walk").get<glm::vec3>("place");
+  sim.timeline().add<WriteAt<glm::vec3>>(place, 60, glm::vec3(30, 7, -5));
+  const auto recs = navtest::run(sim);
+  EXPECT_TRUE(recs[59]["actors"]["anna"]["walk"]["walking"].get<bool>());
+  const glm::vec3 before = navtest::rootOf(recs[59], "anna");
+  EXPECT_GT(before.z, 1.5f);
+  EXPECT_LT(before.z, 8.0f);
+  for (size_t f = 61; f < recs.size(); ++f) {
+    const auto& a = recs[f]["actors"]["anna"];
+    const glm::vec3 at = navtest::rootOf(recs[f], "anna");
+    ASSERT_NEAR(at.x, 30.0f, 0.15f) << "frame " << f;
+    ASSERT_NEAR(at.z, -5.0f, 0.15f) << "frame " << f;
+    ASSERT_FALSE(a["walk"]["walking"].get<bool>()) << "frame " << f;
+    ASSERT_TRUE(a["walk"]["arrived"].get<bool>()) << "frame " << f;
+    ASSERT_EQ(a["state"], "standing") << "frame " << f;
+  }
+}
+
 uint64_t hashOf(const std::vector<uint8_t>& v) {
   uint64_t h = 0xcbf29ce484222325ULL;
   for (uint8_t b : v) h = (h ^ b) * 0x100000001b3ULL;

@@ -191,6 +191,35 @@ TEST(SteersuiteRun, GoalSequencesAreWalkedOneGoalAtATimeInBothModes) {
   }
 }
 
+std::string agentXml(const char* name, float x, float z, float gx, float gz) {
+  return std::string("<agent><name>") + name + "</name><initialConditions><radius>0.5</radius><position><x>" + std::to_string(x) +
+         "</x><y>0</y><z>" + std::to_string(z) + "</z></position><direction><x>1</x><y>0</y><z>0</z></direction><speed>0</speed>"
+         "</initialConditions><goalSequence><seekStaticTarget><targetLocation><x>" + std::to_string(gx) + "</x><y>0</y><z>" +
+         std::to_string(gz) + "</z></targetLocation><desiredSpeed>1.3</desiredSpeed></seekStaticTarget></goalSequence></agent>";
+}
+
+TEST(SteersuiteRun, AFinishedAgentIsTakenOutOfTheWayOfOthersSharingItsGoal) {
+  // Two agents with one goal (as in 4-way-oncomming's groups): the first is there in about 2 s.
+  // Left standing on the goal it kept the second - which must come within 0.5 m of the same point -
+  // a body radius off for the rest of the run; SteerSim removes a finished agent, and so does ours.
+  const std::string xml =
+      "<SteerBenchTestCase><header><version>1.0</version><worldBounds><xmin>-50</xmin><xmax>50</xmax><ymin>0</ymin>"
+      "<ymax>0</ymax><zmin>-50</zmin><zmax>50</zmax></worldBounds></header>" +
+      agentXml("first", 8, 0, 10, 0) + agentXml("second", 0, 0.3f, 10, 0) + "</SteerBenchTestCase>";
+  const ExpandedCase c = expandTestCase(parseTestCase(xml, "shared-goal.xml"));
+  for (Steering s : {Steering::Attention, Steering::Detour}) {
+    RunOptions o;
+    o.steering = s;
+    const RunResult r = runTestCase(c, o);
+    ASSERT_EQ(r.agents.size(), 2u);
+    EXPECT_TRUE(r.agents[0].reached) << name(s);
+    EXPECT_TRUE(r.agents[1].reached) << name(s);
+    EXPECT_LT(r.agents[0].finishTime, r.agents[1].finishTime) << name(s);
+    EXPECT_LT(r.agents[1].finishTime, 15.0) << name(s);  // 10 m at 1.3 m/s, and no waiting
+    EXPECT_EQ(r.agents[1].metrics.collisions, 0) << name(s);
+  }
+}
+
 TEST(SteersuiteRun, ATimeCutStopsTheRunAndCountsAgentsStillGoing) {
   const RunResult r = run("crossing-1.xml", Steering::Attention, 3.0);
   checkRun({"crossing-1.xml", 2, 0, 0}, r, Steering::Attention);

@@ -215,6 +215,8 @@ NavigationAgent::NavigationAgent(Actor& actor, World& world, EventLog& log, cons
       attention_(RequestChannel::of(actor.bundle().child("requests"))),
       request_(actor.bundle().child("walk").addContinuous<WalkRequest>("request", WalkRequest{},
                                                                      {"walk to a floor point (transient: every write is one request)"})),
+      placeComm_(actor.bundle().child("walk").addContinuous<glm::vec3>(
+          "place", glm::vec3(0.0f), {"put the body at this floor point at once and stand (transient)"})),
       walkingComm_(actor.bundle().child("walk").addContinuous<bool>("walking", false, {"the actor is walking"})),
       arrivedComm_(actor.bundle().child("walk").addContinuous<bool>("arrived", false,
                                                                    {"the actor has stopped at the end of its path"})),
@@ -234,6 +236,8 @@ NavigationAgent::NavigationAgent(Actor& actor, World& world, EventLog& log, cons
       walker_(cycle_) {
   request_.setTransient(true);
   request_.subscribe(*this);
+  placeComm_.setTransient(true);
+  placeComm_.subscribe(*this);
   for (const ParamSpec& p : kWalkingParams) walkingParams_.push_back(&actor.walking().comm(p.name));
   for (const glm::vec3& d : desc.destinations) sceneRoute_.push_back(xz(d));
   // The scene's own feature (the keyed comm has no value before frame 0).
@@ -298,6 +302,7 @@ void NavigationAgent::reset() {
   savedRoute_.clear();
   savedOwners_.clear();
   requests_.clear();
+  places_.clear();
   threats_.clear();
   inPath_.clear();
   captured_.clear();
@@ -344,6 +349,8 @@ void NavigationAgent::newStepper() {
 
 void NavigationAgent::paramChanged(CommBase& c) {
   if (&c == &request_ && request_.hasValue() && request_.ptr()->finite()) requests_.push_back(*request_.ptr());
+  if (&c == &placeComm_ && placeComm_.hasValue() && std::isfinite(placeComm_.ptr()->x) && std::isfinite(placeComm_.ptr()->z))
+    places_.push_back(*placeComm_.ptr());
 }
 
 void NavigationAgent::activate() {
@@ -1345,6 +1352,23 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
     actor_.state.release();
     stateText_.clear();
   }
+  if (!places_.empty()) {
+    // Put there: standing, nothing to walk to or avoid (a request in the same frame still applies).
+    const glm::vec2 at = xz(places_.back());
+    places_.clear();
+    for (const Threat& t : threats_) sendRequest(AttentionRequest::Purge, t.object, false);
+    threats_.clear();
+    savedRoute_.clear();
+    savedOwners_.clear();
+    stoppedFor_ = speedingFor_ = -1;
+    stoppedAt_ = shuffleUntil_ = -1;
+    walker_.start(PlanarFrame{at, walker_.body().yaw});
+    setRoute({}, {});
+    face_ = 0;
+    arrived_ = 1;
+    wasWalking_ = 0;
+    activate();
+  }
   if (!requests_.empty()) {
     const WalkRequest r = requests_.back();
     requests_.clear();
@@ -1560,6 +1584,7 @@ void NavigationAgent::saveState(StateWriter& w) const {
   saveValue(w, savedRoute_);
   saveValue(w, savedOwners_);
   saveValue(w, requests_);
+  saveValue(w, places_);
   saveValue(w, threats_);
   saveValue(w, inPath_);
   saveValue(w, captured_);
@@ -1588,6 +1613,7 @@ void NavigationAgent::loadState(StateReader& r) {
   loadValue(r, savedRoute_);
   loadValue(r, savedOwners_);
   loadValue(r, requests_);
+  loadValue(r, places_);
   loadValue(r, threats_);
   loadValue(r, inPath_);
   loadValue(r, captured_);

@@ -57,7 +57,10 @@
 // global planner (global_planner.h, Recast/Detour over the static geometry at frame 0) inserts
 // intermediate destinations between the route's points.
 //
-// Comms (bundle actors.<id>.walk): `request` transient WalkRequest (walk_request.h); `walking`,
+// Comms (bundle actors.<id>.walk): `request` transient WalkRequest (walk_request.h); `place`
+// transient vec3 (world; y ignored): the body is put there at once and stands, its path and
+// everything it was avoiding dropped (a scripted placement: the SteerSuite runner takes a finished
+// actor out of the others' way with it, as SteerSim removes it); `walking`,
 // `arrived` bool; `planted` int (0 left, 1 right); `stopped_for`, `speeding_for`, `stepping_over`
 // int (object index or -1; stepping_over from the planning of a step over to its end, so the bump
 // detector judges that object by the feet rather than the body cylinder); `destination` vec3 (the
@@ -194,6 +197,7 @@ class NavigationAgent final : public Agent {
   float groundY_ = 0;
   RequestChannel attention_;
   Comm<WalkRequest>& request_;
+  Comm<glm::vec3>& placeComm_;
   Comm<bool>& walkingComm_;
   Comm<bool>& arrivedComm_;
   Comm<int>& plantedComm_;
@@ -219,6 +223,7 @@ class NavigationAgent final : public Agent {
   std::vector<glm::vec2> savedRoute_;    // the route while stopped
   std::vector<int32_t> savedOwners_;
   std::vector<WalkRequest> requests_;    // received since the last frame
+  std::vector<glm::vec3> places_;        // `place` writes received since the last frame
   std::vector<Threat> threats_;
   std::vector<int32_t> inPath_;          // sorted: obstacles in the corridor ahead last frame
   struct Captured {

@@ -38,6 +38,11 @@ bool goalReached(const Goal& g, glm::vec2 p, float radius) {
 // rule, goalReached) the next is sent as a walk request, which the navigation agent plans (and the
 // global planner routes) afresh. Handed the whole sequence as destinations, the walk generator stood
 // still when the route ended where it began (simple-obstacle-example, simple-emitter).
+// An actor that has reached its last goal is taken out of the others' way, as SteerSim removes it:
+// its body is put (walk.place) at a parking place of its own kParkFrom metres away, beyond every
+// actor's perception (30 m at most), so the others neither see nor avoid it. (Standing on the goal
+// point it kept the others sharing that goal - 20 of them in 4-way-oncomming - from coming within
+// their radius of it.)
 class SteerGoals final : public gp::Agent {
  public:
   struct Spec {
@@ -52,6 +57,10 @@ class SteerGoals final : public gp::Agent {
       if (!r || r->type() != typeid(WalkRequest))
         throw Error("steersuite goals (" + s.actor->id() + "): no walk.request (the actor has no navigation agent)");
       requests_.push_back(static_cast<Comm<WalkRequest>*>(r));
+      CommBase* pl = walk->find("place");
+      if (!pl || pl->type() != typeid(glm::vec3))
+        throw Error("steersuite goals (" + s.actor->id() + "): no walk.place (the actor has no navigation agent)");
+      places_.push_back(static_cast<Comm<glm::vec3>*>(pl));
     }
     goal_.assign(specs_.size(), 0);
   }
@@ -64,7 +73,13 @@ class SteerGoals final : public gp::Agent {
       const glm::vec3 b = *s.actor->body().position.ptr();
       while (goal_[i] < static_cast<int>(s.goals.size()) && goalReached(s.goals[static_cast<size_t>(goal_[i])], {b.x, b.z}, s.radius))
         ++goal_[i];
-      if (goal_[i] == before || goal_[i] >= static_cast<int>(s.goals.size())) continue;
+      if (goal_[i] == before) continue;
+      if (goal_[i] >= static_cast<int>(s.goals.size())) {
+        // Finished: parked 2 m from the next actor's place, in rows of 100.
+        const float k = static_cast<float>(i % 100), row = static_cast<float>(i / 100);
+        places_[i]->set(glm::vec3(kParkFrom + 2.0f * k, 0.0f, kParkFrom + 2.0f * row));
+        continue;
+      }
       glm::vec2 t;
       if (!goalTarget(s.goals[static_cast<size_t>(goal_[i])], t)) continue;
       WalkRequest r;
@@ -86,7 +101,9 @@ class SteerGoals final : public gp::Agent {
 
  private:
   std::vector<Spec> specs_;
+  static constexpr float kParkFrom = 10000.0f;  // m, x and z of the first parking place
   std::vector<Comm<WalkRequest>*> requests_;
+  std::vector<Comm<glm::vec3>*> places_;
   std::vector<int32_t> goal_;  // per actor: the goal it walks to (state)
 };
 

@@ -9,7 +9,9 @@
 //   goal's target (SteerSuite's simple module's rule; a seekAxisAlignedBoxRegion also when inside
 //   its box), goals in order; goals without a location (flow, idle, dynamic) count as reached at
 //   once (no public file has them). An agent that has reached its last goal is disabled, as in
-//   SteerSim: no longer measured, tested or collided with.
+//   SteerSim: no longer measured, tested or collided with; in attention mode its body is also
+//   taken out of the others' way (put 10 km off, beyond their perception) as SteerSim removes it.
+//   (In detour mode it leaves the crowd, and the others' 0.1 m perception never saw it.)
 // - The run stops after the first frame at which every agent is disabled, or at the time limit
 //   (convertToScene's: three times the longest straight-line time at the desired speeds, at least
 //   10 s), or earlier at `maxSeconds` when given.
