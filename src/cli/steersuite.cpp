@@ -1,5 +1,5 @@
 // geppetto steersuite TESTCASE.xml [--steering attention|detour] [--seed S] [--dump OUT.jsonl]
-//                    [--scene OUT.json] [--results OUT.json] [--max-seconds T] [--no-planner] [--convert-only]
+//                    [--scene OUT.json] [--results OUT.json] [--max-seconds T] [--no-planner] [--no-crowd] [--convert-only]
 // Reads a SteerSuite test case (docs/steersuite.md), expands its random regions as SteerSuite's
 // reader does, converts it to a Geppetto scene and runs it with the chosen steering until every
 // agent has reached its goals or the time limit; prints SteerSuite's per-agent metrics, the
@@ -28,6 +28,7 @@ struct SteersuiteArgs {
   double maxSeconds = 0;
   bool convertOnly = false;
   bool noPlanner = false;
+  bool noCrowd = false;
   CommonOptions common;
 };
 
@@ -98,6 +99,7 @@ int steersuite(const SteersuiteArgs& a) {
   ro.seed = a.common.seed;
   ro.maxSeconds = a.maxSeconds;
   ro.planner = !a.noPlanner;
+  ro.crowd = !a.noCrowd;
   std::ofstream dump;
   if (!a.dump.empty()) {
     dump.open(a.dump, std::ios::binary | std::ios::trunc);
@@ -146,6 +148,7 @@ GP_COMMAND("steersuite", "Run a SteerSuite test case and print its SteerSuite me
              sub.add_option("--max-seconds", a->maxSeconds, "Stop the run after this many simulated seconds (0: the time limit)")
                  ->check(CLI::NonNegativeNumber);
              sub.add_flag("--no-planner", a->noPlanner, "Attention mode: leave walking.planner off (walls avoided reactively only)");
+             sub.add_flag("--no-crowd", a->noCrowd, "Attention mode: leave walking.crowd_steering off (one obstacle at a time, also in crowds)");
              sub.add_flag("--convert-only", a->convertOnly, "Only convert (and --scene); do not run");
              addCommonOptions(sub, a->common, kSeed);
              return [a] { return steersuite(*a); };

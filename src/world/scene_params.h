@@ -89,6 +89,7 @@ inline constexpr ParamSpec kWalkingParams[] = {
     {"max_speed", ParamKind::Number, "m/s", 0, 20, 0, {}, "highest walking or running speed; 0 for no limit"},
     {"attention_gating", ParamKind::Flag, "", 0, 1, 1, {}, "only attended objects are tested for collisions; false tests every object every frame"},
     {"planner", ParamKind::Flag, "", 0, 1, 0, {}, "use the global path planner (Recast/Detour) for intermediate destinations"},
+    {"crowd_steering", ParamKind::Flag, "", 0, 1, 0, {}, "in a crowd (three or more bodies within 1.5 m), steer by every aware body's motion at once rather than one obstacle at a time"},
     {"body_radius", ParamKind::Number, "m", 0.05, 2, 0.2, {}, "radius of the actor's body for its own collision avoidance (path corridor, miss distances, detours)"},
 };
 

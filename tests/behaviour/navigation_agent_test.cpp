@@ -155,5 +155,50 @@ TEST(NavigationAgent, ScrubbingAndRecomputingAreBitIdentical) {
   for (size_t f = 0; f < recs.size(); ++f) ASSERT_EQ(recs[f].dump(), dumps[f]) << "fresh run, frame " << f;
 }
 
+TEST(NavigationAgent, CrowdSteeringIsInTheSnapshotsToo) {
+  // Eight walkers swapping places across a circle with crowd steering on: all of its state (the
+  // crowd flag, the stand, the saved way on, the next choice's time) must come back on a restore.
+  std::string actors;
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * 3.14159265358979 / 4, x = 4 * std::sin(a), z = 4 * std::cos(a);
+    const double yaw = std::fmod(k * 45.0 + 180.0, 360.0);
+    actors += std::string(k ? "," : "") + R"({"id": "w)" + std::to_string(k) + R"(", "position": [)" + std::to_string(x) +
+              ", 0, " + std::to_string(z) + R"(], "yaw": )" + std::to_string(yaw) + R"(, "destinations": [[)" + std::to_string(-x) +
+              ", 0, " + std::to_string(-z) + R"(]], "walking": {"crowd_steering": true, "body_radius": 0.4}})";
+  }
+  const std::string text = R"({"format": "geppetto-scene/1", "fps": 20, "frames": 480, "seed": 7, "objects": [], "actors": [)" +
+                           actors + "]}";
+  Simulation sim(parseSceneText(text, "crowd.json"));
+  Timeline& t = sim.timeline();
+  std::vector<uint64_t> ref;
+  std::vector<std::string> dumps;
+  int stopped = 0;
+  for (int f = 0; f < 480; ++f) {
+    t.goTo(f);
+    ref.push_back(hashOf(t.captureState()));
+    dumps.push_back(sim.frameRecord().dump());
+    stopped += dumps.back().find("\"stopped\"") != std::string::npos;
+  }
+  // They meet in the middle: crowd steering stands some of them there for a while.
+  EXPECT_GT(stopped, 0);
+  for (int f : {100, 30, 479}) {
+    t.goTo(f);
+    EXPECT_EQ(hashOf(t.captureState()), ref[static_cast<size_t>(f)]) << "cached frame " << f;
+  }
+  t.invalidateFrom(40);
+  for (int f = 40; f < 480; ++f) {
+    t.goTo(f);
+    ASSERT_EQ(hashOf(t.captureState()), ref[static_cast<size_t>(f)]) << "recomputed frame " << f;
+    ASSERT_EQ(sim.frameRecord().dump(), dumps[static_cast<size_t>(f)]) << "frame " << f;
+  }
+  // Every walker gets across (8 m, about 8 s alone), within 0.5 m of its goal, in 24 s.
+  const auto& last = nlohmann::json::parse(dumps.back());
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * 3.14159265358979 / 4;
+    const glm::vec3 at = navtest::rootOf(last, "w" + std::to_string(k));
+    EXPECT_LT(std::hypot(at.x + 4 * std::sin(a), at.z + 4 * std::cos(a)), 0.5) << "w" << k;
+  }
+}
+
 }  // namespace
 }  // namespace gp

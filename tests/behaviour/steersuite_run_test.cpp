@@ -4,6 +4,7 @@
 // public case (and more/) in both modes to its time limit (hours for the 400-4000 agent cases).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -191,9 +192,12 @@ TEST(SteersuiteRun, GoalSequencesAreWalkedOneGoalAtATimeInBothModes) {
   }
 }
 
+// An agent facing its goal.
 std::string agentXml(const char* name, float x, float z, float gx, float gz) {
+  const float l = std::max(1e-3f, std::hypot(gx - x, gz - z));
   return std::string("<agent><name>") + name + "</name><initialConditions><radius>0.5</radius><position><x>" + std::to_string(x) +
-         "</x><y>0</y><z>" + std::to_string(z) + "</z></position><direction><x>1</x><y>0</y><z>0</z></direction><speed>0</speed>"
+         "</x><y>0</y><z>" + std::to_string(z) + "</z></position><direction><x>" + std::to_string((gx - x) / l) +
+         "</x><y>0</y><z>" + std::to_string((gz - z) / l) + "</z></direction><speed>0</speed>"
          "</initialConditions><goalSequence><seekStaticTarget><targetLocation><x>" + std::to_string(gx) + "</x><y>0</y><z>" +
          std::to_string(gz) + "</z></targetLocation><desiredSpeed>1.3</desiredSpeed></seekStaticTarget></goalSequence></agent>";
 }
@@ -218,6 +222,35 @@ TEST(SteersuiteRun, AFinishedAgentIsTakenOutOfTheWayOfOthersSharingItsGoal) {
     EXPECT_LT(r.agents[1].finishTime, 15.0) << name(s);  // 10 m at 1.3 m/s, and no waiting
     EXPECT_EQ(r.agents[1].metrics.collisions, 0) << name(s);
   }
+}
+
+TEST(SteersuiteRun, CrowdSteeringTakesACircleOfTwelveAcrossWithNoMoreContactsThanDetourCrowd) {
+  // Twelve agents on a 6 m circle, each going to the opposite point: they all meet in the middle.
+  // Judged one obstacle at a time they gridlocked there (1 of 12 across by the limit); with crowd
+  // steering (the attention mode's default) all cross, with fewer contacts than DetourCrowd's.
+  std::string xml =
+      "<SteerBenchTestCase><header><version>1.0</version><worldBounds><xmin>-50</xmin><xmax>50</xmax><ymin>0</ymin>"
+      "<ymax>0</ymax><zmin>-50</zmin><zmax>50</zmax></worldBounds></header>";
+  for (int k = 0; k < 12; ++k) {
+    const float a = static_cast<float>(k) * 3.14159265f / 6.0f, x = 6.0f * std::cos(a), z = 6.0f * std::sin(a);
+    xml += agentXml(("a" + std::to_string(k)).c_str(), x, z, -x, -z);
+  }
+  xml += "</SteerBenchTestCase>";
+  const ExpandedCase c = expandTestCase(parseTestCase(xml, "circle-12.xml"));
+  auto contacts = [](const RunResult& r) {
+    int n = 0;
+    for (const AgentResult& a : r.agents) n += a.metrics.collisions;
+    return n;
+  };
+  RunOptions o;
+  const RunResult crowd = runTestCase(c, o);
+  o.crowd = false;
+  const RunResult single = runTestCase(c, o);
+  o.steering = Steering::Detour;
+  const RunResult detour = runTestCase(c, o);
+  EXPECT_EQ(crowd.reached, 12);
+  EXPECT_LE(contacts(crowd), contacts(detour));
+  EXPECT_LT(single.reached, crowd.reached);
 }
 
 TEST(SteersuiteRun, ATimeCutStopsTheRunAndCountsAgentsStillGoing) {

@@ -76,6 +76,14 @@ constexpr float kGapHorizon = 3.0f;  // s
 constexpr float kGapMinTime = 1.0f;  // s: a heading clear for less than this is no gap (it waits on)
 constexpr float kGapLength = 2.0f;   // m: the gap point lies at most this far along the heading
 constexpr float kGapRoom = 0.05f;    // m: beyond the two bodies' edges, the gap's walk keeps this room
+// Crowd steering (crowd_steering.h; walking.crowd_steering). Project constants:
+// m, 0.5..5, default 1.5: a body whose edge is within this of the actor's counts towards a crowd.
+constexpr float kCrowdGap = 1.5f;
+constexpr int kCrowdEnter = 3;         // bodies within kCrowdGap that make a crowd
+constexpr int kCrowdLeave = 1;         // at most this many for kCrowdCalm: no longer a crowd
+constexpr float kCrowdCalm = 1.0f;     // s
+constexpr float kCrowdInterval = 0.25f;  // s, between heading choices (DetourCrowd's runner: 5 frames at 20 Hz)
+constexpr float kCrowdAhead = 1.5f;    // s: the crowd point lies this far along the heading at the walk's speed (at least 1 m)
 
 glm::quat yawQuat(float rad) { return glm::angleAxis(rad, glm::vec3(0, 1, 0)); }
 float yawOfQuat(const glm::quat& q) {
@@ -163,6 +171,8 @@ constexpr int32_t kPlannerPoint = -2;
 // The owner of a point setRoute puts in to even out the chords (evenOut): dropped and put in afresh
 // whenever the route is set, so it never outlives the chords it was for.
 constexpr int32_t kEvenPoint = -3;
+// The owner of the point crowd steering walks towards (crowdSteer): dropped at each choice.
+constexpr int32_t kCrowdPoint = -4;
 
 // Navigation meshes built on this thread, shared by the actors that ask for the same one (every
 // actor of a scene builds it at frame 0: hundreds of identical builds in a SteerSuite crowd). Per
@@ -258,7 +268,7 @@ NavigationAgent::Params NavigationAgent::params() const {
                       iImminent = at("imminent_ttc"), iUpMod = at("speed_up_modifier"), iUpExt = at("speed_up_extent"),
                       iClear = at("walk_around_clearance"), iAngle = at("collision_angle_tolerance"),
                       iRight = at("right_bias"), iMax = at("max_speed"), iGating = at("attention_gating"),
-                      iRadius = at("body_radius");
+                      iRadius = at("body_radius"), iCrowd = at("crowd_steering");
   auto get = [&](size_t i) { return i < std::size(kWalkingParams) ? num(walkingParams_[i]) : 0.0; };
   Params p;
   p.speedModifier = get(iSpeed);
@@ -272,6 +282,7 @@ NavigationAgent::Params NavigationAgent::params() const {
   p.rightBias = get(iRight);
   p.maxSpeed = get(iMax);
   p.gating = get(iGating) != 0;
+  p.crowd = get(iCrowd) != 0;
   // The actor's own body radius (walking.body_radius; a table without it: the shared default).
   p.bodyRadius = iRadius < std::size(kWalkingParams) ? static_cast<float>(get(iRadius)) : kBodyRadius;
   p.immediateTtc = *immediateTtc_->ptr();
@@ -316,6 +327,11 @@ void NavigationAgent::reset() {
   stoppedAt_ = -1;
   patience_ = 0;
   shuffleUntil_ = -1;
+  crowd_ = crowdStopped_ = 0;
+  crowdNext_ = 0;
+  crowdCalm_ = -1;
+  crowdRoute_.clear();
+  crowdOwners_.clear();
   // Default parameters: keyed comms have no value before frame 0 (the real ones are taken when a
   // step over begins), and the planner's bytes are part of the state.
   std::memset(stepBuf_, 0, sizeof stepBuf_);
@@ -1182,6 +1198,167 @@ void NavigationAgent::seekGap(const Params& p, const FrameContext& ctx) {
   event(EventType::Resume, o);
 }
 
+// Crowd steering (see kCrowdGap and crowd_steering.h). The bodies round the actor that it knows of:
+// its aware list (gating on), or every body nearby (gating off).
+void NavigationAgent::gatherCrowd(const Params& p, float range) {
+  const uint32_t self = actor_.body().index();
+  const glm::vec2 at = walker_.body().p;
+  scratch_.clear();
+  if (p.gating) {
+    if (aware_ && aware_->hasValue())
+      for (int32_t i : *aware_->ptr())
+        if (i >= 0 && static_cast<size_t>(i) < world_.size()) scratch_.push_back(static_cast<uint32_t>(i));
+  } else {
+    world_.within(glm::vec3(at.x, 0, at.y), range, [&](const PhysicalObject& o) { scratch_.push_back(o.index()); });
+  }
+  crowdNear_.clear();
+  crowdBoxes_.clear();
+  crowdBoxVel_.clear();
+  for (uint32_t i : scratch_) {
+    const PhysicalObject& o = world_.object(i);
+    if (i == self || !obstacle(o)) continue;
+    const Footprint fp = objectFootprint(o);
+    if (fp.distanceTo(at) > range) continue;
+    const glm::vec2 v = xz(seenVelocity(o));
+    if (*o.person.ptr())
+      crowdNear_.push_back(CrowdNeighbour{fp.centre, v, std::max(fp.halfSize.x, fp.halfSize.y), glm::length(v) >= kStillSpeed});
+    else {
+      crowdBoxes_.push_back(fp);
+      crowdBoxVel_.push_back(v);
+    }
+  }
+}
+
+// How many bodies the actor knows of are within kCrowdGap of its own (edge to edge).
+int NavigationAgent::crowdCount(const Params& p) const {
+  const glm::vec2 at = walker_.body().p;
+  int n = 0;
+  for (const CrowdNeighbour& c : crowdNear_)
+    if (glm::length(c.position - at) - c.radius - p.bodyRadius < kCrowdGap) ++n;
+  return n;
+}
+
+// The way on while crowd steering: the route's own points (no detour, evening or crowd points),
+// with the planner's way between them planned afresh from where the actor is.
+void NavigationAgent::crowdWayOn(std::vector<glm::vec2>& pts, std::vector<int32_t>& own) const {
+  const std::vector<glm::vec2>& d = crowdStopped_ ? crowdRoute_ : walker_.destinations();
+  const std::vector<int32_t>& o = crowdStopped_ ? crowdOwners_ : owners_;
+  pts.clear();
+  own.clear();
+  glm::vec2 from = walker_.body().p;
+  for (size_t i = 0; i < d.size() && i < o.size(); ++i) {
+    if (o[i] != -1) continue;
+    if (planner_) {
+      const PlannedPath pp = planner_->findPath(from, d[i]);
+      if (pp.reached)
+        for (size_t k = 1; k + 1 < pp.waypoints.size(); ++k) {
+          pts.push_back(pp.waypoints[k]);
+          own.push_back(kPlannerPoint);
+        }
+    }
+    pts.push_back(d[i]);
+    own.push_back(-1);
+    from = d[i];
+  }
+}
+
+void NavigationAgent::enterCrowd(const FrameContext& ctx) {
+  for (const Threat& t : threats_) sendRequest(AttentionRequest::Purge, t.object, false);
+  threats_.clear();
+  if (stoppedFor_ >= 0) {
+    setRoute(savedRoute_, savedOwners_);
+    stoppedFor_ = -1;
+    savedRoute_.clear();
+    savedOwners_.clear();
+  }
+  speedingFor_ = -1;
+  stoppedAt_ = shuffleUntil_ = -1;
+  crowd_ = 1;
+  crowdStopped_ = 0;
+  crowdNext_ = static_cast<float>(ctx.time);
+  crowdCalm_ = -1;
+}
+
+void NavigationAgent::leaveCrowd() {
+  std::vector<glm::vec2> pts;
+  std::vector<int32_t> own;
+  crowdWayOn(pts, own);
+  crowd_ = crowdStopped_ = 0;
+  crowdCalm_ = -1;
+  crowdRoute_.clear();
+  crowdOwners_.clear();
+  setRoute(pts, own);
+}
+
+// Whether crowd steering drives the actor this frame (the one-at-a-time rules are then skipped).
+bool NavigationAgent::crowdSteer(const Params& p, const FrameContext& ctx) {
+  if (!p.crowd) {
+    if (crowd_) leaveCrowd();
+    return false;
+  }
+  if (steppingOver_ >= 0 || stepper().active() || (fields_ && fielding().phase == 1)) return false;
+  const float now = static_cast<float>(ctx.time);
+  float speed = cycle_->speed() * static_cast<float>(p.speedModifier);
+  if (p.maxSpeed > 0) speed = std::min(speed, static_cast<float>(p.maxSpeed));
+  speed = std::max(speed, 0.1f);
+  const CrowdSteeringParams cp;
+  const float range = speed * cp.horizon + p.bodyRadius + 1.0f;
+  const bool choose = !crowd_ || now + 1e-4f >= crowdNext_;
+  if (!crowd_ || choose) gatherCrowd(p, range);
+  if (!crowd_) {
+    if (crowdCount(p) < kCrowdEnter) return false;
+    enterCrowd(ctx);
+  } else if (choose) {
+    if (crowdCount(p) <= kCrowdLeave) {
+      if (crowdCalm_ < 0) crowdCalm_ = now;
+      if (now - crowdCalm_ >= kCrowdCalm) {
+        leaveCrowd();
+        return false;
+      }
+    } else {
+      crowdCalm_ = -1;
+    }
+  }
+  if (!choose) return true;
+  crowdNext_ = now + kCrowdInterval;
+  std::vector<glm::vec2> pts;
+  std::vector<int32_t> own;
+  crowdWayOn(pts, own);
+  if (pts.empty()) {
+    crowdStopped_ = 0;  // nothing to walk to: it stands (arrived)
+    crowdRoute_.clear();
+    crowdOwners_.clear();
+    return true;
+  }
+  const glm::vec2 at = walker_.body().p;
+  const glm::vec2 toNext = pts.front() - at;
+  const float dist = glm::length(toNext);
+  const glm::vec2 way = dist > 1e-3f ? toNext / dist : heading();
+  const glm::vec2 velocity = heading() * walkSpeed();
+  std::function<bool(glm::vec2)> walkable;
+  if (planner_) walkable = [this](glm::vec2 q) { return planner_->walkable(q); };
+  const CrowdChoice c = chooseCrowdHeading(at, p.bodyRadius, way, speed, velocity, crowdNear_, crowdBoxes_, crowdBoxVel_, walkable, cp);
+  if (c.stop) {
+    crowdRoute_ = pts;
+    crowdOwners_ = own;
+    if (!crowdStopped_) {
+      crowdStopped_ = 1;
+      setRoute({}, {});  // the walker stops at its next footfall
+    }
+    return true;
+  }
+  crowdStopped_ = 0;
+  crowdRoute_.clear();
+  crowdOwners_.clear();
+  const float ahead = std::max(1.0f, speed * kCrowdAhead);
+  if (std::fabs(c.angle) > 1e-4f || dist > ahead) {
+    pts.insert(pts.begin(), at + c.heading * std::min(ahead, std::max(dist, 1.0f)));
+    own.insert(own.begin(), kCrowdPoint);
+  }
+  setRoute(pts, own);
+  return true;
+}
+
 void NavigationAgent::updateThreats(const Params& p, const FrameContext& ctx) {
   for (size_t i = 0; i < threats_.size();) {
     Threat& t = threats_[i];
@@ -1362,6 +1539,10 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
     savedOwners_.clear();
     stoppedFor_ = speedingFor_ = -1;
     stoppedAt_ = shuffleUntil_ = -1;
+    crowd_ = crowdStopped_ = 0;
+    crowdCalm_ = -1;
+    crowdRoute_.clear();
+    crowdOwners_.clear();
     walker_.start(PlanarFrame{at, walker_.body().yaw});
     setRoute({}, {});
     face_ = 0;
@@ -1373,10 +1554,17 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
     const WalkRequest r = requests_.back();
     requests_.clear();
     applyRequest(r, ctx);
+    if (crowd_) {
+      // The request's route is the way on now: chosen afresh against the crowd this frame.
+      crowdStopped_ = 0;
+      crowdRoute_.clear();
+      crowdOwners_.clear();
+      crowdNext_ = 0;
+    }
   }
   if (!active_ && !walker_.destinations().empty()) activate();
 
-  if (active_) {
+  if (active_ && !crowdSteer(p, ctx)) {
     pathVision(p, ctx);
     updateThreats(p, ctx);
     seekGap(p, ctx);
@@ -1424,7 +1612,7 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
   syncRoute();
   if (active_) {
     const bool walking = walker_.walking();
-    if (wasWalking_ && !walking && stoppedFor_ < 0 && walker_.destinations().empty()) {
+    if (wasWalking_ && !walking && stoppedFor_ < 0 && !crowdStopped_ && walker_.destinations().empty()) {
       arrived_ = 1;
       event(EventType::Arrived, -1);
     }
@@ -1556,7 +1744,7 @@ void NavigationAgent::publish(const WalkFrame& f, const FrameContext&) {
     const PlanarFrame b = walker_.body();
     actor_.body().position.set(glm::vec3(b.p.x, groundY_, b.p.y));
     actor_.body().orientation.set(yawQuat(b.yaw));
-    const std::string s = stoppedFor_ >= 0 && !walking ? "stopped" : steppingOver_ >= 0 ? "stepping_over" : walking ? "walking" : "standing";
+    const std::string s = (stoppedFor_ >= 0 || crowdStopped_) && !walking ? "stopped" : steppingOver_ >= 0 ? "stepping_over" : walking ? "walking" : "standing";
     if (s != stateText_) {
       actor_.state.set(s);
       stateText_ = s;
@@ -1602,6 +1790,12 @@ void NavigationAgent::saveState(StateWriter& w) const {
   w.pod(stoppedAt_);
   w.pod(patience_);
   w.pod(shuffleUntil_);
+  w.pod(crowd_);
+  w.pod(crowdStopped_);
+  w.pod(crowdNext_);
+  w.pod(crowdCalm_);
+  saveValue(w, crowdRoute_);
+  saveValue(w, crowdOwners_);
   w.raw(stepBuf_, sizeof stepBuf_);
   w.raw(fieldBuf_, sizeof fieldBuf_);
   saveValue(w, stateText_);
@@ -1631,6 +1825,12 @@ void NavigationAgent::loadState(StateReader& r) {
   r.pod(stoppedAt_);
   r.pod(patience_);
   r.pod(shuffleUntil_);
+  r.pod(crowd_);
+  r.pod(crowdStopped_);
+  r.pod(crowdNext_);
+  r.pod(crowdCalm_);
+  loadValue(r, crowdRoute_);
+  loadValue(r, crowdOwners_);
   r.raw(stepBuf_, sizeof stepBuf_);
   r.raw(fieldBuf_, sizeof fieldBuf_);
   loadValue(r, stateText_);

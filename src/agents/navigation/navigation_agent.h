@@ -43,6 +43,12 @@
 //    the one whose straight walk stays clear longest of every body it is aware of (the aware list;
 //    with gating off, every body nearby) and of the planner's walls, and walks a short way along it
 //    before taking up its route again (seekGap);
+//  * crowd steering (beyond the thesis; walking.crowd_steering, off by default): with three or more
+//    bodies it is aware of within kCrowdGap of its own, the actor stops judging obstacles one at a
+//    time - its threats are dropped and their requests purged - and every kCrowdInterval chooses a
+//    heading, or to stand, against all of them at once (crowd_steering.h), walking towards a point
+//    kCrowdAhead along it before its way on (re-planned from where it is when the planner is on);
+//    after kCrowdCalm with at most one such body it takes up its route and the rules above again;
 //  * gaze while navigating (6.4.3): a monitor request for an obstacle when it is first passed on
 //    (minimum distance 0.5 m, so the look ends as it is passed), an immediate gaze when stopping for
 //    it, a purge of its requests as the crossing of a step over starts (and a gaze ahead along the
@@ -77,6 +83,7 @@
 #include "agents/attention/attention_manager.h"
 #include "agents/attention/attention_request.h"
 #include "agents/body/pose_layer.h"
+#include "agents/navigation/crowd_steering.h"
 #include "agents/navigation/fielder.h"
 #include "agents/navigation/global_planner.h"
 #include "agents/navigation/step_over.h"
@@ -137,6 +144,7 @@ class NavigationAgent final : public Agent {
         rightBias, maxSpeed, immediateTtc, monitorProbability, radius;
     float bodyRadius;  // m, walking.body_radius
     bool gating;
+    bool crowd;        // walking.crowd_steering
   };
   Params params() const;
   PlanarFrame keyedStart() const;
@@ -170,6 +178,12 @@ class NavigationAgent final : public Agent {
   bool passed(const Threat& t, const Params& p) const;
   bool resumeFirst(Threat& t, const PhysicalObject& o, const FrameContext& ctx);
   void seekGap(const Params& p, const FrameContext& ctx);
+  bool crowdSteer(const Params& p, const FrameContext& ctx);
+  void gatherCrowd(const Params& p, float range);
+  int crowdCount(const Params& p) const;
+  void crowdWayOn(std::vector<glm::vec2>& pts, std::vector<int32_t>& own) const;
+  void enterCrowd(const FrameContext& ctx);
+  void leaveCrowd();
   float clearsPathIn(const PhysicalObject& o, const Params& p) const;
   void event(EventType type, int32_t object, double value = NAN);
   void sendRequest(AttentionRequest::Kind kind, int32_t object, bool glance);
@@ -240,6 +254,16 @@ class NavigationAgent final : public Agent {
   float stoppedAt_ = -1;                 // s, scene time the actor stopped for stoppedFor_ (-1 not stopped)
   float patience_ = 0;                   // s, how long it waits there before looking for a gap (seekGap)
   float shuffleUntil_ = -1;              // s, walking to a gap: no stop for another obstacle until then
+  int32_t crowd_ = 0;                    // 1 while crowd steering (walking.crowd_steering)
+  int32_t crowdStopped_ = 0;             // crowd steering stands: no heading scored better
+  float crowdNext_ = 0;                  // s, scene time of the next heading choice
+  float crowdCalm_ = -1;                 // s, since when the vicinity has not been a crowd (-1: it is)
+  std::vector<glm::vec2> crowdRoute_;    // the way on while crowd steering stands
+  std::vector<int32_t> crowdOwners_;
+  // Scratch for the crowd's heading choice (not state: filled afresh for each choice).
+  std::vector<CrowdNeighbour> crowdNear_;
+  std::vector<Footprint> crowdBoxes_;
+  std::vector<glm::vec2> crowdBoxVel_;
   alignas(Fielding) unsigned char fieldBuf_[sizeof(Fielding)] = {};
   Fielding& fielding() { return *reinterpret_cast<Fielding*>(fieldBuf_); }
   // The step-over planner (step_over.h), kept in zeroed storage and snapshot by memcpy: it is

@@ -125,6 +125,8 @@ RunResult runTestCase(const ExpandedCase& c, const RunOptions& o) {
     // Walls and pillars are static: the global planner (issue 6's, Recast/Detour over them at frame
     // 0) gives the attention-steered actors their way round them, as DetourCrowd has its mesh.
     if (o.steering == Steering::Attention && o.planner) d.walking["planner"] = true;
+    // Crowds: every aware body weighed at once where several are close (navigation_agent.h).
+    if (o.steering == Steering::Attention && o.crowd) d.walking["crowd_steering"] = true;
     if (o.steering == Steering::Detour) d.attention["perception_radius"] = 0.1;
     if (o.steering == Steering::Attention) {
       // One goal at a time (SteerGoals): the scene's destinations are the first goal's target.

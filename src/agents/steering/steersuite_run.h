@@ -42,6 +42,7 @@ struct RunOptions {
   std::optional<uint64_t> seed;     // the scene's seed (our keyed generator)
   double maxSeconds = 0;            // s, stop earlier than the time limit; 0 = the time limit
   bool planner = true;              // attention mode: walking.planner on (the global planner for walls)
+  bool crowd = true;                // attention mode: walking.crowd_steering on (crowd steering where it is dense)
   std::ostream* dump = nullptr;     // one JSON record per frame (docs/dump-format.md) when set
   DetourSteeringParams detour;
 };
