@@ -17,22 +17,18 @@
 
 namespace gp {
 
-namespace {
-
-
-struct CrowdDeleter {
-  void operator()(dtCrowd* c) const { dtFreeCrowd(c); }
-};
-struct MeshDeleter {
-  void operator()(dtNavMesh* m) const { dtFreeNavMesh(m); }
-};
-struct QueryDeleter {
-  void operator()(dtNavMeshQuery* q) const { dtFreeNavMeshQuery(q); }
-};
-
-}  // namespace
-
+// The deleters are Nav's own: in an anonymous namespace they made Nav's members a type of internal
+// linkage, which GCC warns of when the source is compiled inside a unity batch.
 struct DetourSteering::Nav {
+  struct CrowdDeleter {
+    void operator()(dtCrowd* c) const { dtFreeCrowd(c); }
+  };
+  struct MeshDeleter {
+    void operator()(dtNavMesh* m) const { dtFreeNavMesh(m); }
+  };
+  struct QueryDeleter {
+    void operator()(dtNavMeshQuery* q) const { dtFreeNavMeshQuery(q); }
+  };
   std::unique_ptr<dtNavMesh, MeshDeleter> mesh;
   std::unique_ptr<dtNavMeshQuery, QueryDeleter> query;
   std::unique_ptr<dtCrowd, CrowdDeleter> crowd;
