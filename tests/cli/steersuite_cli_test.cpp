@@ -91,6 +91,20 @@ TEST_F(SteersuiteCli, RunsBothSteeringModesAndPrintsTheMetrics) {
   EXPECT_EQ(run("steersuite '" + file + "' --steering other", out, err), 2);
 }
 
+TEST_F(SteersuiteCli, TheSceneAsRunSaysWhichAttentionAidsAreOn) {
+  // The attention mode's planner and crowd steering are walking parameters of every actor of the
+  // scene as run; --no-planner and --no-crowd leave them out.
+  const std::string file = (steersuiteDir() / "simple-2.xml").string();
+  const std::string scene = (dir_ / "aids.json").string();
+  std::string out, err;
+  ASSERT_EQ(run("steersuite '" + file + "' --max-seconds 1 --scene '" + scene + "'", out, err), 0) << err;
+  EXPECT_NE(slurp(scene).find("\"crowd_steering\": true"), std::string::npos);
+  EXPECT_NE(slurp(scene).find("\"planner\": true"), std::string::npos);
+  ASSERT_EQ(run("steersuite '" + file + "' --max-seconds 1 --no-crowd --no-planner --scene '" + scene + "'", out, err), 0) << err;
+  EXPECT_EQ(slurp(scene).find("crowd_steering"), std::string::npos);
+  EXPECT_EQ(slurp(scene).find("\"planner\""), std::string::npos);
+}
+
 TEST_F(SteersuiteCli, ABadFileNamesTheFileAndLine) {
   const std::string bad = (dir_ / "bad.xml").string();
   std::ofstream(bad) << "<SteerBenchTestCase>\n<header>\n<version>9</version>\n</header>\n</SteerBenchTestCase>\n";
