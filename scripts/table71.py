@@ -70,6 +70,7 @@ def main():
     nav1k = c("BM_NavigationStreet/1000/1", "us_per_actor_frame_cpu")
     nav1kf = c("BM_NavigationForest/1000/1", "us_per_actor_frame_cpu")
     nav1k_total = c("BM_NavigationStreet/1000/1", "us_per_actor_frame_total_cpu")
+    nav1kf_total = c("BM_NavigationForest/1000/1", "us_per_actor_frame_total_cpu")
     gate_on, gate_off = c("BM_NavigationForest/100/1", "us_per_actor_frame_cpu"), c("BM_NavigationForest/100/0", "us_per_actor_frame_cpu")
     obj100, obj10k = c("BM_AttentionPerActorFrame/100", "us_per_actor_frame_cpu"), c("BM_AttentionPerActorFrame/10000", "us_per_actor_frame_cpu")
     scrub100, scrub1k = us(by["BM_ScrubToCachedFrame/100"]), us(by["BM_ScrubToCachedFrame/1000"])
@@ -95,8 +96,8 @@ def main():
         ("navigation with attention, per actor-frame (street / forest, 1 actor)", "2.91 ms", f"{nav1:.1f} / {nav1f:.1f} µs",
          f"{2910 / nav1:.0f}×", "under 20 µs", met(max(nav1, nav1f) < 20)),
         ("navigation, 1,000 actors, per frame (street / forest)", "not feasible",
-         f"{nav1k:.1f} / {nav1kf:.1f} ms (whole frame {nav1k_total:.1f} ms)", "—", "under 20 ms on one core",
-         met(max(nav1k, nav1kf) < 20)),
+         f"{nav1k:.1f} / {nav1kf:.1f} ms (whole frame {nav1k_total:.1f} / {nav1kf_total:.1f} ms)", "—",
+         "under 20 ms on one core", met(max(nav1k_total, nav1kf_total) < 20)),
         ("navigation with attention gating off (100 actors, forest)", "—", f"{gate_off:.1f} vs {gate_on:.1f} µs per actor-frame",
          f"{gate_off / gate_on:.2f}× the gated cost", "reported as a ratio", ""),
         ("10,000 objects vs 100 objects, per actor-frame", "—", f"{obj10k:.2f} vs {obj100:.2f} µs", f"{obj10k / obj100:.2f}×",
