@@ -26,6 +26,8 @@ constexpr size_t kMaxMeshBytes = size_t{256} << 20;  // refuse mesh files over 2
 constexpr size_t kMaxTriangles = 20'000'000;
 
 // Flattens an OpenMesh mesh and moves it so the bottom centre of its bounding box is the origin.
+constexpr float kMaxCoordinate = 1e9f;  // m: a vertex coordinate beyond this is refused
+
 MeshPtr flatten(TriMesh& m, const std::string& what) {
   if (m.n_faces() == 0) throw Error(what + ": the mesh has no triangles");
   m.request_face_normals();
@@ -38,6 +40,10 @@ MeshPtr flatten(TriMesh& m, const std::string& what) {
     const glm::vec3 v(p[0], p[1], p[2]);
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
       throw Error(what + ": vertex " + std::to_string(vh.idx()) + " is not a finite point");
+    // Centring subtracts the box's middle: coordinates near float's range overflowed to infinity
+    // (a binary PLY from CI's fuzzing, session 9). No scene object is a million kilometres away.
+    if (std::fabs(v.x) > kMaxCoordinate || std::fabs(v.y) > kMaxCoordinate || std::fabs(v.z) > kMaxCoordinate)
+      throw Error(what + ": vertex " + std::to_string(vh.idx()) + " lies more than 1e9 m from the origin");
     lo = glm::min(lo, v);
     hi = glm::max(hi, v);
   }

@@ -1,6 +1,8 @@
 // Regression tests for what the loaders' fuzzers (tests/fuzz) found: each input here once crashed,
 // hung or tripped a sanitizer, and must now give gp::Error naming the file and the place, or load.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -103,6 +105,26 @@ TEST_F(LoaderRegression, PlyEndHeaderWithMoreOnItsLine) {
   EXPECT_NE(errorOf("c.ply", "ply\nformat ascii 1.0 # text\n" + head.substr(std::string("ply\nformat ascii 1.0\n").size()) + "end_header\n" + body).find("c.ply:2:"),
             std::string::npos);
   EXPECT_EQ(errorOf("d.ply", head + "end_header\n" + body), "");
+}
+
+// A binary PLY with coordinates near float's range loaded with infinite positions once centred
+// (session 9's fuzzing): such coordinates are refused, naming the vertex; NaN ones always were.
+TEST_F(LoaderRegression, PlyBinaryVertexFarOutOrNotANumber) {
+  const std::string head = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  auto body = [](float a, float b) {
+    const float v[9] = {a, 0, 0, 1, 0, 0, 0, b, 0};
+    std::string s(reinterpret_cast<const char*>(v), sizeof v);
+    const uint8_t n = 3;
+    const int32_t idx[3] = {0, 1, 2};
+    s.append(reinterpret_cast<const char*>(&n), 1);
+    s.append(reinterpret_cast<const char*>(idx), sizeof idx);
+    return s;
+  };
+  const std::string m = errorOf("far.ply", head + body(-3e38f, 3e38f));
+  EXPECT_NE(m.find("far.ply: vertex 0 lies more than 1e9 m from the origin"), std::string::npos) << m;
+  EXPECT_NE(errorOf("nan.ply", head + body(0, std::nanf(""))).find("nan.ply: vertex 2 is not a finite point"), std::string::npos);
+  EXPECT_EQ(errorOf("ok.ply", head + body(0, 1)), "");
 }
 
 // A glTF naming an accessor that does not exist threw std::out_of_range out of loadMesh.
