@@ -113,6 +113,7 @@ int steersuite(const SteersuiteArgs& a) {
     saveScene(r.converted.scene, a.scene);
     std::cout << "  scene written to " << a.scene << "\n";
   }
+  for (const std::string& note : r.notes) std::cout << "  note: " << note << "\n";
   std::cout << "steering: " << a.steering << "\n" << std::fixed;
   for (const AgentResult& ag : r.agents)
     std::cout << "  " << ag.id << ": goals " << ag.goalsReached << "/" << ag.goals << (ag.reached ? " reached" : " not reached")

@@ -253,6 +253,28 @@ TEST(SteersuiteRun, CrowdSteeringTakesACircleOfTwelveAcrossWithNoMoreContactsTha
   EXPECT_LT(single.reached, crowd.reached);
 }
 
+TEST(SteersuiteRun, ARadiusOrSpeedTheActorsCannotTakeIsNoted) {
+  // A 3 m disc wanting 20 m/s: the body is 2 m (body_radius's limit) and the walk at most four
+  // times its clip's speed; the run says so rather than changing the case silently.
+  const std::string xml =
+      "<SteerBenchTestCase><header><version>1.0</version><worldBounds><xmin>-50</xmin><xmax>50</xmax><ymin>0</ymin>"
+      "<ymax>0</ymax><zmin>-50</zmin><zmax>50</zmax></worldBounds></header>"
+      "<agent><name>big</name><initialConditions><radius>3</radius><position><x>0</x><y>0</y><z>0</z></position>"
+      "<direction><x>1</x><y>0</y><z>0</z></direction><speed>0</speed></initialConditions><goalSequence><seekStaticTarget>"
+      "<targetLocation><x>10</x><y>0</y><z>0</z></targetLocation><desiredSpeed>20</desiredSpeed></seekStaticTarget>"
+      "</goalSequence></agent></SteerBenchTestCase>";
+  RunOptions o;
+  o.maxSeconds = 0.5;
+  const RunResult r = runTestCase(expandTestCase(parseTestCase(xml, "big.xml")), o);
+  ASSERT_EQ(r.notes.size(), 2u);
+  EXPECT_NE(r.notes[0].find("agent0: radius 3 m is outside walking.body_radius's 0.05..2 m; its body uses 2 m"), std::string::npos)
+      << r.notes[0];
+  EXPECT_NE(r.notes[1].find("agent0: desired speed 20 m/s"), std::string::npos) << r.notes[1];
+  EXPECT_NE(r.notes[1].find("outside 0.25..4"), std::string::npos) << r.notes[1];
+  // A public case within both: no notes.
+  EXPECT_TRUE(run("simple-2.xml", Steering::Attention, 0.5).notes.empty());
+}
+
 TEST(SteersuiteRun, ATimeCutStopsTheRunAndCountsAgentsStillGoing) {
   const RunResult r = run("crossing-1.xml", Steering::Attention, 3.0);
   checkRun({"crossing-1.xml", 2, 0, 0}, r, Steering::Attention);

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "agents/navigation/navigation_agent.h"
@@ -107,6 +109,12 @@ class SteerGoals final : public gp::Agent {
   std::vector<int32_t> goal_;  // per actor: the goal it walks to (state)
 };
 
+// A figure for a note: at most four significant digits, no trailing zeros.
+std::string noteFigure(double v) {
+  std::ostringstream o;
+  o << std::setprecision(4) << v;
+  return o.str();
+}
 }  // namespace
 
 RunResult runTestCase(const ExpandedCase& c, const RunOptions& o) {
@@ -121,7 +129,12 @@ RunResult runTestCase(const ExpandedCase& c, const RunOptions& o) {
     ActorDesc& d = scene.actors[i];
     // The file's disc radius is the actor's body: its own avoidance and the cylinder others see.
     const ParamSpec* rs = findParam(walkingParams(), "body_radius");
-    d.walking["body_radius"] = std::clamp(static_cast<double>(cc.actors[i].radius), rs->min, rs->max);
+    const double radius = cc.actors[i].radius;
+    d.walking["body_radius"] = std::clamp(radius, rs->min, rs->max);
+    if (radius < rs->min || radius > rs->max)
+      res.notes.push_back(d.id + ": radius " + noteFigure(radius) + " m is outside walking.body_radius's " + noteFigure(rs->min) + ".." +
+                          noteFigure(rs->max) + " m; its body uses " + noteFigure(d.walking["body_radius"].get<double>()) +
+                          " m (the metrics use the file's radius)");
     // Walls and pillars are static: the global planner (issue 6's, Recast/Detour over them at frame
     // 0) gives the attention-steered actors their way round them, as DetourCrowd has its mesh.
     if (o.steering == Steering::Attention && o.planner) d.walking["planner"] = true;
@@ -156,6 +169,9 @@ RunResult runTestCase(const ExpandedCase& c, const RunOptions& o) {
       for (float v : cc.actors[i].desiredSpeeds) want = std::max(want, v);
       if (!(want > 0)) continue;
       const double m = std::clamp(static_cast<double>(want / clip), 0.25, 4.0);
+      if (m != static_cast<double>(want / clip))
+        res.notes.push_back(scene.actors[i].id + ": desired speed " + noteFigure(want) + " m/s needs a walk speed modifier of " +
+                            noteFigure(want / clip) + ", outside 0.25..4; it walks at " + noteFigure(m * clip) + " m/s");
       scene.actors[i].walking["speed_modifier"] = m;
       sim.applySet("actors." + scene.actors[i].id + ".walking.speed_modifier=" + std::to_string(m), 0);
     }

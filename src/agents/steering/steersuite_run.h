@@ -68,6 +68,9 @@ struct RunResult {
   double wallSeconds = 0;           // s, the stepping loop's wall time (not the scene's build)
   double microsPerActorFrame = 0;   // wall time per actor per frame, microseconds
   int navPolygons = 0;              // detour mode: polygons of its navigation mesh
+  // Where the run departs from the file: an agent's radius or desired speed outside what the
+  // actors can take (body_radius 0.05..2 m; the walk's speed modifier 0.25..4), one line each.
+  std::vector<std::string> notes;
 };
 
 // Converts and runs the case. Throws gp::Error on bad input (see convertToScene, Simulation).
