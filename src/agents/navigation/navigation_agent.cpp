@@ -327,11 +327,8 @@ void NavigationAgent::reset() {
   stoppedAt_ = -1;
   patience_ = 0;
   shuffleUntil_ = -1;
-  crowd_ = crowdStopped_ = 0;
+  dropCrowd();
   crowdNext_ = 0;
-  crowdCalm_ = -1;
-  crowdRoute_.clear();
-  crowdOwners_.clear();
   // Default parameters: keyed comms have no value before frame 0 (the real ones are taken when a
   // step over begins), and the planner's bytes are part of the state.
   std::memset(stepBuf_, 0, sizeof stepBuf_);
@@ -1114,19 +1111,10 @@ void NavigationAgent::seekGap(const Params& p, const FrameContext& ctx) {
       break;
     }
   if (glm::length(way) < 0.5f) way = headingOf(walker_, walker_.body());
-  // The bodies it knows of: its aware list (gating on), or everything nearby (gating off).
   const uint32_t self = actor_.body().index();
-  float speed = cycle_->speed() * static_cast<float>(p.speedModifier);
-  if (p.maxSpeed > 0) speed = std::min(speed, static_cast<float>(p.maxSpeed));
-  scratch_.clear();
-  if (p.gating) {
-    if (aware_ && aware_->hasValue())
-      for (int32_t i : *aware_->ptr())
-        if (i >= 0 && static_cast<size_t>(i) < world_.size()) scratch_.push_back(static_cast<uint32_t>(i));
-    scratch_.push_back(static_cast<uint32_t>(stoppedFor_));
-  } else {
-    world_.within(glm::vec3(at.x, 0, at.y), speed * kGapHorizon + 3.0f, [&](const PhysicalObject& o) { scratch_.push_back(o.index()); });
-  }
+  const float speed = plainWalkSpeed(p);
+  knownBodies(p, at, speed * kGapHorizon + 3.0f);
+  if (p.gating) scratch_.push_back(static_cast<uint32_t>(stoppedFor_));
   std::sort(scratch_.begin(), scratch_.end());
   scratch_.erase(std::unique(scratch_.begin(), scratch_.end()), scratch_.end());
   constexpr int kSteps = 15;
@@ -1198,11 +1186,9 @@ void NavigationAgent::seekGap(const Params& p, const FrameContext& ctx) {
   event(EventType::Resume, o);
 }
 
-// Crowd steering (see kCrowdGap and crowd_steering.h). The bodies round the actor that it knows of:
-// its aware list (gating on), or every body nearby (gating off).
-void NavigationAgent::gatherCrowd(const Params& p, float range) {
-  const uint32_t self = actor_.body().index();
-  const glm::vec2 at = walker_.body().p;
+// The bodies the actor knows of, into scratch_: its aware list (gating on), or every body within
+// `range` m of `at` (gating off).
+void NavigationAgent::knownBodies(const Params& p, glm::vec2 at, float range) {
   scratch_.clear();
   if (p.gating) {
     if (aware_ && aware_->hasValue())
@@ -1211,6 +1197,20 @@ void NavigationAgent::gatherCrowd(const Params& p, float range) {
   } else {
     world_.within(glm::vec3(at.x, 0, at.y), range, [&](const PhysicalObject& o) { scratch_.push_back(o.index()); });
   }
+}
+
+// m/s: the walk's speed at the actor's speed modifier (no speeding up), capped by max_speed.
+float NavigationAgent::plainWalkSpeed(const Params& p) const {
+  const float speed = cycle_->speed() * static_cast<float>(p.speedModifier);
+  return p.maxSpeed > 0 ? std::min(speed, static_cast<float>(p.maxSpeed)) : speed;
+}
+
+// Crowd steering (see kCrowdGap and crowd_steering.h): the known bodies within `range` of the
+// actor, walkers as discs and the rest as footprints.
+void NavigationAgent::gatherCrowd(const Params& p, float range) {
+  const uint32_t self = actor_.body().index();
+  const glm::vec2 at = walker_.body().p;
+  knownBodies(p, at, range);
   crowdNear_.clear();
   crowdBoxes_.clear();
   crowdBoxVel_.clear();
@@ -1238,11 +1238,16 @@ int NavigationAgent::crowdCount(const Params& p) const {
   return n;
 }
 
-// The way on while crowd steering: the route's own points (no detour, evening or crowd points),
-// with the planner's way between them planned afresh from where the actor is.
+// The way on while crowd steering: the walker's route, or the one kept while it stands.
 void NavigationAgent::crowdWayOn(std::vector<glm::vec2>& pts, std::vector<int32_t>& own) const {
-  const std::vector<glm::vec2>& d = crowdStopped_ ? crowdRoute_ : walker_.destinations();
-  const std::vector<int32_t>& o = crowdStopped_ ? crowdOwners_ : owners_;
+  if (crowdStopped_) planWayOn(crowdRoute_, crowdOwners_, pts, own);
+  else planWayOn(walker_.destinations(), owners_, pts, own);
+}
+
+// The route points of `d` (owner -1: no detour, evening, crowd or planner points), with the
+// planner's way between them planned afresh from where the actor is when the planner is on.
+void NavigationAgent::planWayOn(const std::vector<glm::vec2>& d, const std::vector<int32_t>& o, std::vector<glm::vec2>& pts,
+                                std::vector<int32_t>& own) const {
   pts.clear();
   own.clear();
   glm::vec2 from = walker_.body().p;
@@ -1283,11 +1288,15 @@ void NavigationAgent::leaveCrowd() {
   std::vector<glm::vec2> pts;
   std::vector<int32_t> own;
   crowdWayOn(pts, own);
+  dropCrowd();
+  setRoute(pts, own);
+}
+
+void NavigationAgent::dropCrowd() {
   crowd_ = crowdStopped_ = 0;
   crowdCalm_ = -1;
   crowdRoute_.clear();
   crowdOwners_.clear();
-  setRoute(pts, own);
 }
 
 // Whether crowd steering drives the actor this frame (the one-at-a-time rules are then skipped).
@@ -1298,9 +1307,7 @@ bool NavigationAgent::crowdSteer(const Params& p, const FrameContext& ctx) {
   }
   if (steppingOver_ >= 0 || stepper().active() || (fields_ && fielding().phase == 1)) return false;
   const float now = static_cast<float>(ctx.time);
-  float speed = cycle_->speed() * static_cast<float>(p.speedModifier);
-  if (p.maxSpeed > 0) speed = std::min(speed, static_cast<float>(p.maxSpeed));
-  speed = std::max(speed, 0.1f);
+  const float speed = std::max(plainWalkSpeed(p), 0.1f);
   const CrowdSteeringParams cp;
   const float range = speed * cp.horizon + p.bodyRadius + 1.0f;
   const bool choose = !crowd_ || now + 1e-4f >= crowdNext_;
@@ -1487,20 +1494,7 @@ void NavigationAgent::planRoute() {
   if (!planner_) return;
   std::vector<glm::vec2> pts;
   std::vector<int32_t> own;
-  glm::vec2 from = walker_.body().p;
-  const auto& d = walker_.destinations();
-  for (size_t i = 0; i < d.size(); ++i) {
-    if (owners_[i] != -1) continue;
-    const PlannedPath pp = planner_->findPath(from, d[i]);
-    if (pp.reached)
-      for (size_t k = 1; k + 1 < pp.waypoints.size(); ++k) {
-        pts.push_back(pp.waypoints[k]);
-        own.push_back(kPlannerPoint);
-      }
-    pts.push_back(d[i]);
-    own.push_back(-1);
-    from = d[i];
-  }
+  planWayOn(walker_.destinations(), owners_, pts, own);
   setRoute(pts, own);
 }
 
@@ -1539,10 +1533,7 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
     savedOwners_.clear();
     stoppedFor_ = speedingFor_ = -1;
     stoppedAt_ = shuffleUntil_ = -1;
-    crowd_ = crowdStopped_ = 0;
-    crowdCalm_ = -1;
-    crowdRoute_.clear();
-    crowdOwners_.clear();
+    dropCrowd();
     walker_.start(PlanarFrame{at, walker_.body().yaw});
     setRoute({}, {});
     face_ = 0;

@@ -182,6 +182,11 @@ class NavigationAgent final : public Agent {
   void gatherCrowd(const Params& p, float range);
   int crowdCount(const Params& p) const;
   void crowdWayOn(std::vector<glm::vec2>& pts, std::vector<int32_t>& own) const;
+  void planWayOn(const std::vector<glm::vec2>& d, const std::vector<int32_t>& o, std::vector<glm::vec2>& pts,
+                 std::vector<int32_t>& own) const;
+  void knownBodies(const Params& p, glm::vec2 at, float range);
+  float plainWalkSpeed(const Params& p) const;
+  void dropCrowd();
   void enterCrowd(const FrameContext& ctx);
   void leaveCrowd();
   float clearsPathIn(const PhysicalObject& o, const Params& p) const;
