@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "agents/scene/simulation.h"
+#include "determinism_test_util.h"
 
 namespace gp {
 namespace {
@@ -77,11 +78,6 @@ void keyActorPaths(Simulation& sim) {
   }
 }
 
-uint64_t fnv1a(const std::vector<uint8_t>& bytes) {
-  uint64_t h = 1469598103934665603ull;
-  for (uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
-  return h ^ bytes.size();
-}
 
 // This test found that event structs' padding bytes reached the state blobs (so a recomputed
 // frame, or a second Simulation of the same scene, differed in bits); events are now saved field by
@@ -100,9 +96,9 @@ TEST(MemoryBudget, ScrubbingUnderABudgetRestoresEveryFrameBitForBit) {
   for (int f = 0; f < kFrames; ++f) {
     sim.timeline().goTo(f);
     // The cached blob is what captureState gives at this frame (checked on a few frames).
-    reference[f] = fnv1a(sim.timeline().cache().get(f));
+    reference[f] = test::stateHash(sim.timeline().cache().get(f));
     if (f % 500 == 0) {
-      ASSERT_EQ(fnv1a(sim.timeline().captureState()), reference[f]) << f;
+      ASSERT_EQ(test::stateHash(sim.timeline().captureState()), reference[f]) << f;
     }
   }
   const size_t unbudgetedBytes = sim.timeline().cache().bytes();
@@ -122,7 +118,7 @@ TEST(MemoryBudget, ScrubbingUnderABudgetRestoresEveryFrameBitForBit) {
     const bool wasCached = tl.cached(f);
     tl.goTo(f);
     peak = std::max(peak, tl.cache().bytes());
-    ASSERT_EQ(fnv1a(tl.captureState()), reference[f]) << "frame " << f << (wasCached ? " (cached)" : " (recomputed)");
+    ASSERT_EQ(test::stateHash(tl.captureState()), reference[f]) << "frame " << f << (wasCached ? " (cached)" : " (recomputed)");
     ++checked;
     if (!wasCached) ++recomputedVisits;
   };

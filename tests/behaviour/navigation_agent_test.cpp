@@ -5,6 +5,7 @@
 
 #include "agents/navigation/navigation_agent.h"
 #include "agents/timeline.h"
+#include "determinism_test_util.h"
 #include "navigation_test_util.h"
 
 namespace gp {
@@ -51,34 +52,8 @@ TEST(NavigationAgent, ActorWithoutDestinationsKeepsItsKeyedBody) {
   EXPECT_TRUE(sim.findActor("anna")->body().position.followsKeys());
 }
 
-// A stand-in for a competence: sends one walk request at a given frame.
-class Requester final : public Agent {
- public:
-  Requester(Comm<WalkRequest>& c, int frame, WalkRequest r) : Agent("test.requester"), c_(c), frame_(frame), r_(r) {}
-  Phase phase() const override { return Phase::Behaviour; }
-  void advanceFrame(const FrameContext& ctx) override {
-    if (ctx.frame == frame_) c_.set(r_);
-  }
-
- private:
-  Comm<WalkRequest>& c_;
-  int frame_;
-  WalkRequest r_;
-};
-
-TEST(NavigationAgent, WalkRequestReplacesThePathAndFacesTheEndHeading) {
-  Simulation sim(openScene(R"(, "destinations": [[0, 0, 20]])", 300));
-  auto& req = sim.timeline().root().child("actors").child("anna").child("walk").get<WalkRequest>("request");
-  sim.timeline().add<Requester>(req, 25, WalkRequest{glm::vec3(3, 0, 4), 90.0f, 1, 7});
-  const auto recs = navtest::run(sim);
-  const glm::vec3 end = navtest::rootOf(recs.back(), "anna");
-  EXPECT_NEAR(end.x, 3.0f, 0.4f);
-  EXPECT_NEAR(end.z, 4.0f, 0.4f);
-  EXPECT_NEAR(recs.back()["actors"]["anna"]["yaw"].get<double>(), 90.0, 3.0);
-  EXPECT_TRUE(recs.back()["actors"]["anna"]["walk"]["arrived"].get<bool>());
-}
-
-// A stand-in for a script: writes one value to a comm at a given frame.
+// A stand-in for a competence or a script: writes one value (a walk request, a place) to a comm
+// at a given frame.
 template <class T>
 class WriteAt final : public Agent {
  public:
@@ -93,6 +68,18 @@ class WriteAt final : public Agent {
   int frame_;
   T v_;
 };
+
+TEST(NavigationAgent, WalkRequestReplacesThePathAndFacesTheEndHeading) {
+  Simulation sim(openScene(R"(, "destinations": [[0, 0, 20]])", 300));
+  auto& req = sim.timeline().root().child("actors").child("anna").child("walk").get<WalkRequest>("request");
+  sim.timeline().add<WriteAt<WalkRequest>>(req, 25, WalkRequest{glm::vec3(3, 0, 4), 90.0f, 1, 7});
+  const auto recs = navtest::run(sim);
+  const glm::vec3 end = navtest::rootOf(recs.back(), "anna");
+  EXPECT_NEAR(end.x, 3.0f, 0.4f);
+  EXPECT_NEAR(end.z, 4.0f, 0.4f);
+  EXPECT_NEAR(recs.back()["actors"]["anna"]["yaw"].get<double>(), 90.0, 3.0);
+  EXPECT_TRUE(recs.back()["actors"]["anna"]["walk"]["arrived"].get<bool>());
+}
 
 TEST(NavigationAgent, APlaceWritePutsTheBodyThereStandingWithItsPathDropped) {
   // Walking to (0, 20), written at frame 60 (by an agent of the same phase, so the navigation agent
@@ -117,12 +104,6 @@ TEST(NavigationAgent, APlaceWritePutsTheBodyThereStandingWithItsPathDropped) {
   }
 }
 
-uint64_t hashOf(const std::vector<uint8_t>& v) {
-  uint64_t h = 0xcbf29ce484222325ULL;
-  for (uint8_t b : v) h = (h ^ b) * 0x100000001b3ULL;
-  return h;
-}
-
 TEST(NavigationAgent, ScrubbingAndRecomputingAreBitIdentical) {
   // Two walkers meeting head on: walking, avoidance and attention state all take part.
   const std::string text = R"({"format": "geppetto-scene/1", "fps": 25, "frames": 200, "seed": 5, "objects": [
@@ -130,29 +111,12 @@ TEST(NavigationAgent, ScrubbingAndRecomputingAreBitIdentical) {
     "actors": [{"id": "anna", "position": [0, 0, 0], "yaw": 0, "destinations": [[0, 0, 14]]},
                {"id": "bob", "position": [0.2, 0, 14], "yaw": 180, "destinations": [[0.2, 0, 0]]}]})";
   Simulation sim(parseSceneText(text, "scrub.json"));
-  Timeline& t = sim.timeline();
-  std::vector<uint64_t> ref;
-  std::vector<std::string> dumps;
-  for (int f = 0; f < 200; ++f) {
-    t.goTo(f);
-    ref.push_back(hashOf(t.captureState()));
-    dumps.push_back(sim.frameRecord().dump());
-  }
-  for (int f : {0, 63, 199, 12}) {
-    t.goTo(f);
-    EXPECT_EQ(hashOf(t.captureState()), ref[static_cast<size_t>(f)]) << "cached frame " << f;
-    EXPECT_EQ(sim.frameRecord().dump(), dumps[static_cast<size_t>(f)]);
-  }
-  t.invalidateFrom(50);
-  for (int f = 50; f < 200; ++f) {
-    t.goTo(f);
-    ASSERT_EQ(hashOf(t.captureState()), ref[static_cast<size_t>(f)]) << "recomputed frame " << f;
-    ASSERT_EQ(sim.frameRecord().dump(), dumps[static_cast<size_t>(f)]) << "frame " << f;
-  }
+  const test::FrameRecording rec = test::recordFrames(sim, 200);
+  test::expectCachedAndRecomputedIdentical(sim, rec, {0, 63, 199, 12}, 50);
   // A fresh simulation gives the same dump.
   Simulation again(parseSceneText(text, "scrub.json"));
   const auto recs = navtest::run(again);
-  for (size_t f = 0; f < recs.size(); ++f) ASSERT_EQ(recs[f].dump(), dumps[f]) << "fresh run, frame " << f;
+  for (size_t f = 0; f < recs.size(); ++f) ASSERT_EQ(recs[f].dump(), rec.dumps[f]) << "fresh run, frame " << f;
 }
 
 TEST(NavigationAgent, CrowdSteeringIsInTheSnapshotsToo) {
@@ -169,30 +133,14 @@ TEST(NavigationAgent, CrowdSteeringIsInTheSnapshotsToo) {
   const std::string text = R"({"format": "geppetto-scene/1", "fps": 20, "frames": 480, "seed": 7, "objects": [], "actors": [)" +
                            actors + "]}";
   Simulation sim(parseSceneText(text, "crowd.json"));
-  Timeline& t = sim.timeline();
-  std::vector<uint64_t> ref;
-  std::vector<std::string> dumps;
-  int stopped = 0;
-  for (int f = 0; f < 480; ++f) {
-    t.goTo(f);
-    ref.push_back(hashOf(t.captureState()));
-    dumps.push_back(sim.frameRecord().dump());
-    stopped += dumps.back().find("\"stopped\"") != std::string::npos;
-  }
+  const test::FrameRecording rec = test::recordFrames(sim, 480);
   // They meet in the middle: crowd steering stands some of them there for a while.
+  int stopped = 0;
+  for (const std::string& d : rec.dumps) stopped += d.find("\"stopped\"") != std::string::npos;
   EXPECT_GT(stopped, 0);
-  for (int f : {100, 30, 479}) {
-    t.goTo(f);
-    EXPECT_EQ(hashOf(t.captureState()), ref[static_cast<size_t>(f)]) << "cached frame " << f;
-  }
-  t.invalidateFrom(40);
-  for (int f = 40; f < 480; ++f) {
-    t.goTo(f);
-    ASSERT_EQ(hashOf(t.captureState()), ref[static_cast<size_t>(f)]) << "recomputed frame " << f;
-    ASSERT_EQ(sim.frameRecord().dump(), dumps[static_cast<size_t>(f)]) << "frame " << f;
-  }
+  test::expectCachedAndRecomputedIdentical(sim, rec, {100, 30, 479}, 40);
   // Every walker gets across (8 m, about 8 s alone), within 0.5 m of its goal, in 24 s.
-  const auto& last = nlohmann::json::parse(dumps.back());
+  const auto& last = nlohmann::json::parse(rec.dumps.back());
   for (int k = 0; k < 8; ++k) {
     const double a = k * 3.14159265358979 / 4;
     const glm::vec3 at = navtest::rootOf(last, "w" + std::to_string(k));
