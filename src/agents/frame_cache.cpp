@@ -12,8 +12,13 @@ namespace {
 // new blob is covered:
 //   varint a; then, over the a segments' bytes (same lengths as the base's), pairs
 //     (varint unchanged, varint literal, literal bytes) until those bytes are covered;
-//   varint m; then m segments whose length differs from the base's: (varint length, bytes).
-// Literal bytes are the new bytes themselves, so decoding is a copy of the base and overwrites.
+//   varint m; then m segments whose length differs from the base's, each (varint length, varint
+//     head, varint tail, pairs as above) coded against a reference of that length: the base
+//     segment's first `head` bytes, zeros, and its last `tail` bytes. A list that gained or lost
+//     an element keeps its bytes before the change in line with the base's start and those after
+//     it in line with the base's end; stored whole, such segments were nearly half of a
+//     1,000-actor forest frame's delta.
+// Literal bytes are the new bytes themselves, so decoding is a copy of the reference and overwrites.
 
 void putVarint(std::vector<uint8_t>& out, size_t v) {
   while (v >= 0x80) {
@@ -109,8 +114,54 @@ void codeAligned(std::vector<uint8_t>& out, const uint8_t* nw, const uint8_t* ba
 
 uint32_t segStart(std::span<const uint32_t> ends, size_t s) { return s == 0 ? 0 : ends[s - 1]; }
 
-void encode(std::vector<uint8_t>& out, std::span<const uint8_t> nw, std::span<const uint32_t> nEnds,
-            std::span<const uint8_t> base, std::span<const uint32_t> bEnds) {
+// Bytes of the 8 at a and b that differ.
+int differing8(const uint8_t* a, const uint8_t* b) {
+  uint64_t x, y;
+  std::memcpy(&x, a, 8);
+  std::memcpy(&y, b, 8);
+  return 8 - std::popcount(zeroBytes(x ^ y));
+}
+
+struct Split {
+  size_t head, tail;
+};
+
+// Where a segment of ln bytes coded against a base segment of la bytes (ln != la) changes from
+// lining up with the base's start to lining up with its end: the head, a multiple of 8 within the
+// range where head + tail == ln, after which the fewest bytes differ. Cost(head) = bytes of
+// [0, head) differing from the base's start + bytes of [head, ln) differing from its end; one pass
+// over the words keeps the running difference of the two alignments' counts.
+Split chooseSplit(const uint8_t* nw, size_t ln, const uint8_t* base, size_t la) {
+  if (ln > 2 * la) return {la, la};  // the base fits at both ends with new bytes between
+  const size_t lo = ln > la ? ln - la : 0, hi = std::min(la, ln);
+  auto tailBase = [&](size_t i) { return base + (i + la - ln); };  // nw[i]'s partner at the end (i >= lo)
+  size_t bestHead = lo;
+  ptrdiff_t run = 0, best = 0;  // sum over [lo, h) of (head differences - tail differences)
+  size_t h = (lo + 7) / 8 * 8;
+  for (size_t i = lo; i < h && i < hi; ++i) run += (nw[i] != base[i]) - (nw[i] != *tailBase(i));
+  if (h <= hi && run < best) {
+    best = run;
+    bestHead = h;
+  }
+  for (; h + 8 <= hi; h += 8) {
+    run += differing8(nw + h, base + h) - differing8(nw + h, tailBase(h));
+    if (run < best) {
+      best = run;
+      bestHead = h + 8;
+    }
+  }
+  return {bestHead, ln - bestHead};
+}
+
+// The reference a length-changed segment is coded against (see the top).
+void buildReference(std::vector<uint8_t>& ref, size_t ln, const uint8_t* base, size_t la, Split sp) {
+  ref.assign(ln, 0);
+  std::memcpy(ref.data(), base, sp.head);
+  std::memcpy(ref.data() + ln - sp.tail, base + la - sp.tail, sp.tail);
+}
+
+void encode(std::vector<uint8_t>& out, std::vector<uint8_t>& ref, std::span<const uint8_t> nw,
+            std::span<const uint32_t> nEnds, std::span<const uint8_t> base, std::span<const uint32_t> bEnds) {
   const size_t k = nEnds.size();
   size_t s = 0;
   while (s < k) {
@@ -125,9 +176,14 @@ void encode(std::vector<uint8_t>& out, std::span<const uint8_t> nw, std::span<co
     while (m < k && nEnds[m] - segStart(nEnds, m) != bEnds[m] - segStart(bEnds, m)) ++m;
     putVarint(out, m - a);
     for (size_t q = a; q < m; ++q) {
-      const uint32_t q0 = segStart(nEnds, q);
-      putVarint(out, nEnds[q] - q0);
-      out.insert(out.end(), nw.begin() + q0, nw.begin() + nEnds[q]);
+      const uint32_t q0 = segStart(nEnds, q), b0 = segStart(bEnds, q);
+      const size_t ln = nEnds[q] - q0, la = bEnds[q] - b0;
+      const Split sp = chooseSplit(nw.data() + q0, ln, base.data() + b0, la);
+      putVarint(out, ln);
+      putVarint(out, sp.head);
+      putVarint(out, sp.tail);
+      buildReference(ref, ln, base.data() + b0, la, sp);
+      codeAligned(out, nw.data() + q0, ref.data(), ln);
     }
     s = m;
   }
@@ -139,9 +195,18 @@ void decode(std::vector<uint8_t>& out, std::span<const uint8_t> code, uint32_t r
   Cursor c{code.data(), code.data() + code.size()};
   const size_t k = bEnds.size();
   size_t s = 0, o = 0;
-  auto put = [&](const uint8_t* src, size_t n) {
-    if (o + n > out.size()) throw std::logic_error("FrameCache: delta overruns its frame");
-    std::memcpy(out.data() + o, src, n);
+  // Overwrites the reference already at out[o, o + n) with the pairs' literals.
+  auto applyPairs = [&](size_t n) {
+    size_t i = 0;
+    while (i < n) {
+      const size_t same = c.varint();
+      if (same > n - i) throw std::logic_error("FrameCache: delta run overruns its segment");
+      i += same;
+      const size_t lit = c.varint();
+      if (lit > n - i) throw std::logic_error("FrameCache: delta literal overruns its run");
+      std::memcpy(out.data() + o + i, c.take(lit), lit);
+      i += lit;
+    }
     o += n;
   };
   while (s < k) {
@@ -149,24 +214,24 @@ void decode(std::vector<uint8_t>& out, std::span<const uint8_t> code, uint32_t r
     if (a > k - s) throw std::logic_error("FrameCache: delta names more segments than the base has");
     if (a > 0) {
       const uint32_t b0 = segStart(bEnds, s), n = bEnds[s + a - 1] - b0;
-      if (o + n > out.size()) throw std::logic_error("FrameCache: delta overruns its frame");
+      if (n > out.size() - o) throw std::logic_error("FrameCache: delta overruns its frame");
       std::memcpy(out.data() + o, base.data() + b0, n);
-      size_t i = 0;
-      while (i < n) {
-        i += c.varint();
-        const size_t lit = c.varint();
-        if (i + lit > n) throw std::logic_error("FrameCache: delta literal overruns its run");
-        std::memcpy(out.data() + o + i, c.take(lit), lit);
-        i += lit;
-      }
-      o += n;
+      applyPairs(n);
       s += a;
     }
     const size_t m = c.varint();
     if (m > k - s) throw std::logic_error("FrameCache: delta names more segments than the base has");
-    for (size_t q = 0; q < m; ++q) {
-      const size_t len = c.varint();
-      put(c.take(len), len);
+    for (size_t q = s; q < s + m; ++q) {
+      const uint32_t b0 = segStart(bEnds, q);
+      const size_t la = bEnds[q] - b0, len = c.varint(), head = c.varint(), tail = c.varint();
+      if (len > out.size() - o) throw std::logic_error("FrameCache: delta overruns its frame");
+      if (head > std::min(la, len) || tail > std::min(la, len - head))
+        throw std::logic_error("FrameCache: delta's reference does not fit its segment");
+      uint8_t* at = out.data() + o;
+      std::memcpy(at, base.data() + b0, head);
+      std::memset(at + head, 0, len - head - tail);
+      std::memcpy(at + len - tail, base.data() + b0 + la - tail, tail);
+      applyPairs(len);
     }
     s += m;
     if (a == 0 && m == 0 && s < k) throw std::logic_error("FrameCache: empty run in delta");
@@ -232,7 +297,7 @@ void FrameCache::store(int frame, std::span<const uint8_t> blob, int shownFrame,
   const int b = frame - frame % interval_;
   if (b != frame && has(b) && entries_[b].base < 0 && entries_[b].segEnds.size() == ends.size()) {
     code_.clear();
-    encode(code_, blob, ends, bytesOf(entries_[b]), entries_[b].segEnds);
+    encode(code_, ref_, blob, ends, bytesOf(entries_[b]), entries_[b].segEnds);
     if (code_.size() < blob.size()) {
       setData(e, code_);  // exact size
       e.base = b;

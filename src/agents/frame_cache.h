@@ -9,7 +9,8 @@
 // monitor requests) does not change within a few frames, and what does change (poses, times) often
 // keeps its high bytes. The blob is cut into the segments its writers produced (one per stateful comm
 // and agent); runs of segments with the same length as the base's are coded as runs of unchanged
-// bytes and literal bytes, a segment whose length changed (a list grew) is stored whole, so one
+// bytes and literal bytes; a segment whose length changed (a list grew) is coded on its own, its
+// start against the base segment's start and its end against the base segment's end, so one
 // growing list does not shift the comparison of everything after it. A delta depends on its base
 // only, never on another delta: evicting a frame never breaks another, and decoding one frame reads
 // two blobs. Dropping a base drops the frames coded against it.
@@ -78,6 +79,7 @@ class FrameCache {
   std::set<int> cached_;     // every cached frame
   std::set<int> evictable_;  // cached frames that are not checkpoints
   std::vector<uint8_t> code_;  // a delta being coded, reused (copied out at its exact size)
+  std::vector<uint8_t> ref_;   // the reference of a length-changed segment being coded
   size_t bytes_ = 0, rawBytes_ = 0, budget_ = 0, evictions_ = 0, deltas_ = 0;
   int interval_ = 16;
 };

@@ -172,6 +172,10 @@ void run(benchmark::State& state, SceneDescription (*make)(int, bool, int)) {
   state.counters["us_per_actor_frame_cpu"] = frames ? 1e6 * navCpu / static_cast<double>(frames * actors) : 0;
   state.counters["us_per_actor_frame_total_cpu"] = frames ? 1e6 * totalCpu / static_cast<double>(frames * actors) : 0;
   state.counters["us_per_actor_frame_keep_cpu"] = frames ? 1e6 * keepCpu / static_cast<double>(frames * actors) : 0;
+  const auto& cache = sim.timeline().cache();
+  const double actorFrames = static_cast<double>(cache.framesCached()) * actors;
+  state.counters["cache_bytes_per_actor_frame"] = actorFrames > 0 ? static_cast<double>(cache.bytes()) / actorFrames : 0;
+  state.counters["raw_bytes_per_actor_frame"] = actorFrames > 0 ? static_cast<double>(cache.rawBytes()) / actorFrames : 0;
   state.counters["actors"] = actors;
   state.counters["gating"] = gating ? 1 : 0;
 }

@@ -179,5 +179,60 @@ TEST(FrameCacheDelta, SegmentEndsMustCoverTheBlob) {
   EXPECT_FALSE(cache.has(0));
 }
 
+// A segment whose length changed since its base (a list that gained or lost an element) is coded
+// against the base segment's start and end: inserting or removing 16 bytes anywhere in a 1 KB list
+// costs little more than those bytes, and lengths of every relation to the base (empty, shorter,
+// longer, more than twice as long) with random contents read back exactly.
+TEST(FrameCacheDelta, AListThatGrewOrShrankIsCodedAgainstBothEndsOfItsBase) {
+  std::mt19937 rng(5);
+  std::vector<uint8_t> list(1024);
+  for (auto& b : list) b = static_cast<uint8_t>(rng());
+  const uint32_t fixedLen = 200;
+  std::vector<uint8_t> fixed(fixedLen, 7);
+  auto frameOf = [&](const std::vector<uint8_t>& l) {
+    Frame fr;
+    fr.blob = fixed;
+    fr.ends.push_back(fixedLen);
+    fr.blob.insert(fr.blob.end(), l.begin(), l.end());
+    fr.ends.push_back(static_cast<uint32_t>(fr.blob.size()));
+    return fr;
+  };
+  auto deltaBytes = [&](const std::vector<uint8_t>& changed) {
+    FrameCache c(0, 64);
+    c.resize(2);
+    Frame base = frameOf(list), next = frameOf(changed);
+    c.store(0, base.blob, 0, base.ends);
+    const size_t before = c.bytes();
+    c.store(1, next.blob, 1, next.ends);
+    EXPECT_EQ(c.deltaFrames(), 1u);
+    EXPECT_EQ(c.get(1), next.blob);
+    return c.bytes() - before;
+  };
+  for (size_t at : {size_t{0}, size_t{8}, size_t{500}, size_t{1003}, size_t{1024}}) {
+    std::vector<uint8_t> grown = list;
+    std::vector<uint8_t> extra(16);
+    for (auto& b : extra) b = static_cast<uint8_t>(rng());
+    grown.insert(grown.begin() + static_cast<std::ptrdiff_t>(at), extra.begin(), extra.end());
+    EXPECT_LT(deltaBytes(grown), 16u + 48u) << "16 bytes inserted at " << at;
+    if (at + 16 <= list.size()) {
+      std::vector<uint8_t> shrunk = list;
+      shrunk.erase(shrunk.begin() + static_cast<std::ptrdiff_t>(at), shrunk.begin() + static_cast<std::ptrdiff_t>(at + 16));
+      EXPECT_LT(deltaBytes(shrunk), 48u) << "16 bytes removed at " << at;
+    }
+  }
+  // Random lengths against random bases, including the empty list and lists over twice the base.
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<uint8_t> a(rng() % 70), b(rng() % 4 == 0 ? 0 : rng() % 150);
+    for (auto& x : a) x = static_cast<uint8_t>(rng() % 3);  // few values: many chance matches
+    for (auto& x : b) x = static_cast<uint8_t>(rng() % 3);
+    FrameCache c(0, 64);
+    c.resize(2);
+    Frame fa = frameOf(a), fb = frameOf(b);
+    c.store(0, fa.blob, 0, fa.ends);
+    c.store(1, fb.blob, 1, fb.ends);
+    ASSERT_EQ(c.get(1), fb.blob) << "trial " << trial << ": " << a.size() << " -> " << b.size() << " bytes";
+  }
+}
+
 }  // namespace
 }  // namespace gp
