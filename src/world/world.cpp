@@ -37,6 +37,7 @@ class WorldUpdate final : public Agent {
       w_.refreshIndex();
       for (auto& o : w_.objects_) visit(*o);
       w_.sweepAll_ = false;
+      w_.perceivedSweep_ = true;
       return;
     }
     for (uint32_t i : w_.mobile_) {
@@ -111,13 +112,21 @@ class BallisticMotion final : public Agent {
   Launch l_;
 };
 
-// Starts a new frame for World::perceivedCentre (its values are computed afresh on first read).
-// Added after every other World-phase agent, so it runs last in the phase.
+// Starts a new frame for World::perceivedCentre: the values of the objects that may have moved
+// (every object's, after a sweep) are computed afresh on first read. Added after every other
+// World-phase agent, so it runs last in the phase.
 class PerceivedCentres final : public Agent {
  public:
   explicit PerceivedCentres(World& w) : Agent("world.perceived"), w_(w) {}
   Phase phase() const override { return Phase::World; }
-  void advanceFrame(const FrameContext&) override { ++w_.perceivedEpoch_; }
+  void advanceFrame(const FrameContext&) override {
+    if (w_.perceivedSweep_) {
+      ++w_.perceivedEpoch_;
+      w_.perceivedSweep_ = false;
+      return;
+    }
+    for (uint32_t i : w_.mobile_) w_.perceivedStamp_[i] = 0;  // never an epoch
+  }
 
  private:
   World& w_;

@@ -62,9 +62,12 @@ class World {
   // An object's bounding-box centre as perception sees it in the frame being computed: the value at
   // the end of the World phase, after the world's own agents have moved their objects, which stays
   // exact through the Perception and Attention phases, since nothing moves an object before the
-  // Behaviour phase (the sanitizer build checks it). Computed on the first read in a frame and kept
-  // in one dense array: in a crowd, where every actor's peripheral vision reads the same few hundred
-  // objects, reading three comms per object per reader was most of perception's time.
+  // Behaviour phase (the sanitizer build checks it). Computed on the first read and kept in one
+  // dense array: in a crowd, where every actor's peripheral vision reads the same few hundred
+  // objects, reading three comms per object per reader was most of perception's time. A value is
+  // kept across frames until its object is mobile (mobile()) in a frame, or the whole world is swept:
+  // the trees of a forest are computed once, not once a frame (their four comms were a cache miss
+  // each, every frame, for every tree some actor saw).
   glm::vec3 perceivedCentre(uint32_t index) const {
     if (perceivedStamp_[index] != perceivedEpoch_) {
       perceived_[index] = objects_[index]->centre();
@@ -87,10 +90,16 @@ class World {
   }
   template <class Fn>
   void inCone(const glm::vec3& apex, const glm::vec3& dir, float halfAngleDeg, float r, Fn&& fn) const {
+    inConeIndices(apex, dir, halfAngleDeg, r, [&](uint32_t i) { fn(*objects_[i]); });
+  }
+  // inCone reporting each object's index only: a caller that needs no more than the index and
+  // perceivedCentre does not touch the objects (a cache miss each, for every object in view).
+  template <class Fn>
+  void inConeIndices(const glm::vec3& apex, const glm::vec3& dir, float halfAngleDeg, float r, Fn&& fn) const {
     glm::vec2 d(dir.x, dir.z);
     const float len = glm::length(d);
     d = len > 1e-6f ? d / len : glm::vec2(0, 1);
-    grid_.inCone(glm::vec2(apex.x, apex.z), d, halfAngleDeg, r, [&](uint32_t i) { fn(*objects_[i]); });
+    grid_.inCone(glm::vec2(apex.x, apex.z), d, halfAngleDeg, r, fn);
   }
   // inCone restricted to a strip ahead of the apex (SpatialGrid::inStrip): for a query about the
   // actor's path, which visits the cells along it rather than all of the cone's.
@@ -124,10 +133,12 @@ class World {
   std::vector<uint64_t> mobileStamp_;
   uint64_t mobileEpoch_ = 0;
   bool sweepAll_ = true;  // the next frame visits every object (after a restore)
-  // perceivedCentre's values, and the frame (an epoch counted by the World phase) each is for.
+  // perceivedCentre's values, and the sweep of the world (an epoch) each is valid in; a mobile
+  // object's stamp is cleared every frame.
   mutable std::vector<glm::vec3> perceived_;
   mutable std::vector<uint64_t> perceivedStamp_;
   uint64_t perceivedEpoch_ = 1;
+  bool perceivedSweep_ = true;  // the World phase of this frame swept every object
   bool agentsAdded_ = false;
 };
 

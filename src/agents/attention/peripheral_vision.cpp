@@ -47,8 +47,8 @@ void PeripheralVision::advanceFrame(const FrameContext&) {
   const glm::vec3 dir = gazeSrc_.gazeDir();
   const uint32_t self = actor_.body().index();
   scratch_.clear();
-  world_.inCone(eye, dir, vision::kPeripheryHalfAngleDeg, static_cast<float>(*radius_.ptr()), [&](const PhysicalObject& o) {
-    if (o.index() != self && vision::inPeripheralVision(eye, dir, world_.perceivedCentre(o.index()))) scratch_.push_back(o.index());
+  world_.inConeIndices(eye, dir, vision::kPeripheryHalfAngleDeg, static_cast<float>(*radius_.ptr()), [&](uint32_t i) {
+    if (i != self && vision::inPeripheralVision(eye, dir, world_.perceivedCentre(i))) scratch_.push_back(i);
   });
   std::sort(scratch_.begin(), scratch_.end());
   // Judge the objects that entered the periphery this frame, lowest TTC first.
