@@ -1,6 +1,7 @@
 #include "agents/frame_cache.h"
 
 #include <bit>
+#include <cassert>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -20,13 +21,22 @@ namespace {
 //     1,000-actor forest frame's delta.
 // Literal bytes are the new bytes themselves, so decoding is a copy of the reference and overwrites.
 
-void putVarint(std::vector<uint8_t>& out, size_t v) {
-  while (v >= 0x80) {
-    out.push_back(static_cast<uint8_t>(v | 0x80));
-    v >>= 7;
+// Writes the delta into a buffer sized ahead for the worst case (see maxCodeBytes), a pointer bump
+// per byte: growing a vector byte by byte was a tenth of storing a frame.
+struct Out {
+  uint8_t* p;
+  void varint(size_t v) {
+    while (v >= 0x80) {
+      *p++ = static_cast<uint8_t>(v | 0x80);
+      v >>= 7;
+    }
+    *p++ = static_cast<uint8_t>(v);
   }
-  out.push_back(static_cast<uint8_t>(v));
-}
+  void bytes(const uint8_t* src, size_t n) {
+    std::memcpy(p, src, n);
+    p += n;
+  }
+};
 
 struct Cursor {
   const uint8_t* p;
@@ -49,77 +59,81 @@ struct Cursor {
   }
 };
 
-// Bytes from the start of a and b that are equal (up to n), a word at a time.
-size_t equalPrefix(const uint8_t* a, const uint8_t* b, size_t n) {
-  size_t i = 0;
-  while (i + 8 <= n) {
-    uint64_t x, y;
-    std::memcpy(&x, a + i, 8);
-    std::memcpy(&y, b + i, 8);
-    if (x != y) break;
-    i += 8;
-  }
-  while (i < n && a[i] == b[i]) ++i;
-  return i;
-}
-
 // High bit of each byte of x set where that byte is zero, exactly (no false positives).
 uint64_t zeroBytes(uint64_t x) {
   constexpr uint64_t k7f = 0x7f7f7f7f7f7f7f7fULL;
   return ~(((x & k7f) + k7f) | x | k7f);
 }
 
-// The first j >= from, with j + 10 <= n, at which bytes j, j+1 and j+2 of a and b are all equal,
-// eight positions per step; or the first position the step could not look at. Poses change every
-// frame, so literals are long and a byte at a time was a third of storing a 1,000-actor frame.
-size_t skipToEqualTriple(const uint8_t* a, const uint8_t* b, size_t from, size_t n) {
-  size_t j = from;
-  if constexpr (std::endian::native == std::endian::little) {
-    auto eq = [&](size_t at) {
-      uint64_t x, y;
-      std::memcpy(&x, a + at, 8);
-      std::memcpy(&y, b + at, 8);
-      return zeroBytes(x ^ y);
-    };
-    while (j + 10 <= n) {
-      const uint64_t m = eq(j) & eq(j + 1) & eq(j + 2);  // bit 8k+7: bytes j+k..j+k+2 equal
-      if (m) return j + static_cast<size_t>(std::countr_zero(m)) / 8;
-      j += 8;
+// Codes n new bytes against n base bytes as (unchanged, literal) pairs covering them, a word at a
+// time: a literal spans a run of consecutive words that differ from the base's, trimmed to its
+// first and last differing bytes, and ends at the first word that is unchanged. Poses and times
+// change in most of their words every frame, so the cost is the scan: byte-wise literal ends (a
+// literal closed at three equal bytes) stored 10-15% less but took twice as long, a tenth of a
+// 1,000-actor frame. Every pair but the last is followed by an unchanged word, so the stream takes
+// at most n + 10 * (n / 8 + 2) bytes.
+void codeAligned(Out& out, const uint8_t* nw, const uint8_t* base, size_t n) {
+  auto diff = [&](size_t at) {
+    uint64_t x, y;
+    std::memcpy(&x, nw + at, 8);
+    std::memcpy(&y, base + at, 8);
+    return x ^ y;
+  };
+  // With the bytes in memory order, the lowest set bit of a word's difference is in its first
+  // differing byte; on a big-endian machine, in its last.
+  constexpr bool little = std::endian::native == std::endian::little;
+  auto lead = [](uint64_t d) { return static_cast<size_t>(little ? std::countr_zero(d) : std::countl_zero(d)) / 8; };
+  auto trail = [](uint64_t d) { return static_cast<size_t>(little ? std::countl_zero(d) : std::countr_zero(d)) / 8; };
+  size_t i = 0, w = 0;  // i: the first byte not coded yet; w: the word scanned next
+  auto emit = [&](size_t lit, size_t end) {
+    out.varint(lit - i);
+    out.varint(end - lit);
+    out.bytes(nw + lit, end - lit);
+    i = end;
+  };
+  while (w + 8 <= n) {
+    const uint64_t d = diff(w);
+    if (d == 0) {
+      w += 8;
+      continue;
     }
+    const size_t lit = w + lead(d);
+    size_t end = w + 8 - trail(d);
+    for (w += 8; w + 8 <= n; w += 8) {
+      const uint64_t dd = diff(w);
+      if (dd == 0) break;
+      end = w + 8 - trail(dd);
+    }
+    if (w + 8 > n) {  // the literal ran into the last bytes: they join it where they differ
+      for (size_t t = w; t < n; ++t)
+        if (nw[t] != base[t]) end = t + 1;
+      w = n;
+    }
+    emit(lit, end);
   }
-  return j;
-}
-
-// Codes n new bytes against n base bytes as (unchanged, literal) pairs. A literal ends at three
-// equal bytes in a row (a shorter match costs more in run headers than it saves) or at the end.
-void codeAligned(std::vector<uint8_t>& out, const uint8_t* nw, const uint8_t* base, size_t n) {
-  size_t i = 0;
-  while (i < n) {
-    const size_t z = equalPrefix(nw + i, base + i, n - i);
-    i += z;
-    size_t j = skipToEqualTriple(nw, base, i, n);
-    while (j < n) {
-      if (nw[j] == base[j]) {
-        const size_t run = equalPrefix(nw + j, base + j, std::min<size_t>(3, n - j));
-        if (run == 3 || j + run == n) break;
-      }
-      ++j;
-    }
-    putVarint(out, z);
-    putVarint(out, j - i);
-    out.insert(out.end(), nw + i, nw + j);
-    i = j;
+  // Fewer than eight bytes left, after an unchanged word (or none at all).
+  size_t first = std::max(w, i), last = n;
+  while (first < n && nw[first] == base[first]) ++first;
+  if (first < n) {
+    while (nw[last - 1] == base[last - 1]) --last;
+    emit(first, last);
+  }
+  if (i < n) {
+    out.varint(n - i);
+    out.varint(0);
   }
 }
 
 uint32_t segStart(std::span<const uint32_t> ends, size_t s) { return s == 0 ? 0 : ends[s - 1]; }
 
-// Bytes of the 8 at a and b that differ.
+// Bytes of the 8 at a and b that differ. The equal bytes' flags are summed by a multiply (into the
+// top byte): std::popcount is a library call on the baseline x86-64 this builds for.
 int differing8(const uint8_t* a, const uint8_t* b) {
   uint64_t x, y;
   std::memcpy(&x, a, 8);
   std::memcpy(&y, b, 8);
-  return 8 - std::popcount(zeroBytes(x ^ y));
+  const uint64_t equal = (zeroBytes(x ^ y) >> 7) * 0x0101010101010101ULL >> 56;
+  return 8 - static_cast<int>(equal);
 }
 
 struct Split {
@@ -153,40 +167,51 @@ Split chooseSplit(const uint8_t* nw, size_t ln, const uint8_t* base, size_t la) 
   return {bestHead, ln - bestHead};
 }
 
-// The reference a length-changed segment is coded against (see the top).
-void buildReference(std::vector<uint8_t>& ref, size_t ln, const uint8_t* base, size_t la, Split sp) {
-  ref.assign(ln, 0);
-  std::memcpy(ref.data(), base, sp.head);
-  std::memcpy(ref.data() + ln - sp.tail, base + la - sp.tail, sp.tail);
-}
+// An upper bound of encode's output for a blob of `bytes` bytes in `segments` segments: the pairs'
+// bound above summed over at most three codeAligned calls per segment (60 bytes of varints beyond
+// an eighth of the bytes), and per segment at most seven more varints (its run counts, header and
+// middle pair) of at most 5 bytes each.
+size_t maxCodeBytes(size_t bytes, size_t segments) { return bytes + 10 * (bytes / 8 + 1) + 100 * (segments + 1); }
 
-void encode(std::vector<uint8_t>& out, std::vector<uint8_t>& ref, std::span<const uint8_t> nw,
-            std::span<const uint32_t> nEnds, std::span<const uint8_t> base, std::span<const uint32_t> bEnds) {
+// Codes the blob against its base (see the top) into out, which holds maxCodeBytes; returns the
+// bytes written.
+size_t encode(uint8_t* buffer, std::span<const uint8_t> nw, std::span<const uint32_t> nEnds, std::span<const uint8_t> base,
+              std::span<const uint32_t> bEnds) {
+  Out out{buffer};
   const size_t k = nEnds.size();
   size_t s = 0;
   while (s < k) {
     size_t a = s;
     while (a < k && nEnds[a] - segStart(nEnds, a) == bEnds[a] - segStart(bEnds, a)) ++a;
-    putVarint(out, a - s);
+    out.varint(a - s);
     if (a > s) {
       const uint32_t n0 = segStart(nEnds, s), b0 = segStart(bEnds, s);
       codeAligned(out, nw.data() + n0, base.data() + b0, nEnds[a - 1] - n0);
     }
     size_t m = a;
     while (m < k && nEnds[m] - segStart(nEnds, m) != bEnds[m] - segStart(bEnds, m)) ++m;
-    putVarint(out, m - a);
+    out.varint(m - a);
     for (size_t q = a; q < m; ++q) {
       const uint32_t q0 = segStart(nEnds, q), b0 = segStart(bEnds, q);
       const size_t ln = nEnds[q] - q0, la = bEnds[q] - b0;
-      const Split sp = chooseSplit(nw.data() + q0, ln, base.data() + b0, la);
-      putVarint(out, ln);
-      putVarint(out, sp.head);
-      putVarint(out, sp.tail);
-      buildReference(ref, ln, base.data() + b0, la, sp);
-      codeAligned(out, nw.data() + q0, ref.data(), ln);
+      const uint8_t *n = nw.data() + q0, *b = base.data() + b0;
+      const Split sp = chooseSplit(n, ln, b, la);
+      out.varint(ln);
+      out.varint(sp.head);
+      out.varint(sp.tail);
+      // The pairs over the reference (head, zeros, tail), coded part by part: the decoder reads
+      // them as one run over the segment.
+      codeAligned(out, n, b, sp.head);
+      if (const size_t mid = ln - sp.head - sp.tail) {
+        out.varint(0);
+        out.varint(mid);
+        out.bytes(n + sp.head, mid);
+      }
+      codeAligned(out, n + ln - sp.tail, b + la - sp.tail, sp.tail);
     }
     s = m;
   }
+  return static_cast<size_t>(out.p - buffer);
 }
 
 void decode(std::vector<uint8_t>& out, std::span<const uint8_t> code, uint32_t rawSize,
@@ -296,10 +321,13 @@ void FrameCache::store(int frame, std::span<const uint8_t> blob, int shownFrame,
   e.stored = true;
   const int b = frame - frame % interval_;
   if (b != frame && has(b) && entries_[b].base < 0 && entries_[b].segEnds.size() == ends.size()) {
-    code_.clear();
-    encode(code_, ref_, blob, ends, bytesOf(entries_[b]), entries_[b].segEnds);
-    if (code_.size() < blob.size()) {
-      setData(e, code_);  // exact size
+    // Sized once for the largest frame seen, never cleared: only the bytes written are read.
+    const size_t bound = maxCodeBytes(blob.size(), ends.size());
+    if (code_.size() < bound) code_.resize(bound);
+    const size_t n = encode(code_.data(), blob, ends, bytesOf(entries_[b]), entries_[b].segEnds);
+    assert(n <= bound && "FrameCache: a delta outgrew its bound");
+    if (n < blob.size()) {
+      setData(e, std::span<const uint8_t>(code_.data(), n));  // exact size
       e.base = b;
       ++entries_[b].dependents;
       ++deltas_;

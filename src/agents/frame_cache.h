@@ -79,7 +79,6 @@ class FrameCache {
   std::set<int> cached_;     // every cached frame
   std::set<int> evictable_;  // cached frames that are not checkpoints
   std::vector<uint8_t> code_;  // a delta being coded, reused (copied out at its exact size)
-  std::vector<uint8_t> ref_;   // the reference of a length-changed segment being coded
   size_t bytes_ = 0, rawBytes_ = 0, budget_ = 0, evictions_ = 0, deltas_ = 0;
   int interval_ = 16;
 };

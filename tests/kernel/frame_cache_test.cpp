@@ -221,10 +221,21 @@ TEST(FrameCacheDelta, AListThatGrewOrShrankIsCodedAgainstBothEndsOfItsBase) {
     }
   }
   // Random lengths against random bases, including the empty list and lists over twice the base.
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 400; ++trial) {
     std::vector<uint8_t> a(rng() % 70), b(rng() % 4 == 0 ? 0 : rng() % 150);
     for (auto& x : a) x = static_cast<uint8_t>(rng() % 3);  // few values: many chance matches
     for (auto& x : b) x = static_cast<uint8_t>(rng() % 3);
+    if (trial % 2) {
+      // Longer lists, b an edited copy of a: runs of unchanged words between scattered changes.
+      a.resize(rng() % 600);
+      for (auto& x : a) x = static_cast<uint8_t>(rng());
+      b = a;
+      const size_t at = b.empty() ? 0 : rng() % b.size();
+      b.insert(b.begin() + static_cast<std::ptrdiff_t>(at), rng() % 40, static_cast<uint8_t>(rng()));
+      for (auto& x : b)
+        if (rng() % 23 == 0) x = static_cast<uint8_t>(rng());
+      if (b.size() == a.size()) b.push_back(1);
+    }
     FrameCache c(0, 64);
     c.resize(2);
     Frame fa = frameOf(a), fb = frameOf(b);
