@@ -321,13 +321,19 @@ void FrameCache::store(int frame, std::span<const uint8_t> blob, int shownFrame,
   e.stored = true;
   const int b = frame - frame % interval_;
   if (b != frame && has(b) && entries_[b].base < 0 && entries_[b].segEnds.size() == ends.size()) {
-    // Sized once for the largest frame seen, never cleared: only the bytes written are read.
+    // Sized for the largest frame seen, with room to grow, and never initialised: the bound is
+    // several times what a delta takes, and only the pages written are touched. (A vector resized
+    // to the bound zeroed and copied all of it whenever a growing scene passed its capacity: 11 MB
+    // and 2,800 page faults in one frame of the 1,000-actor forest.)
     const size_t bound = maxCodeBytes(blob.size(), ends.size());
-    if (code_.size() < bound) code_.resize(bound);
-    const size_t n = encode(code_.data(), blob, ends, bytesOf(entries_[b]), entries_[b].segEnds);
+    if (codeCapacity_ < bound) {
+      codeCapacity_ = bound + bound / 4;
+      code_ = std::make_unique_for_overwrite<uint8_t[]>(codeCapacity_);
+    }
+    const size_t n = encode(code_.get(), blob, ends, bytesOf(entries_[b]), entries_[b].segEnds);
     assert(n <= bound && "FrameCache: a delta outgrew its bound");
     if (n < blob.size()) {
-      setData(e, std::span<const uint8_t>(code_.data(), n));  // exact size
+      setData(e, std::span<const uint8_t>(code_.get(), n));  // exact size
       e.base = b;
       ++entries_[b].dependents;
       ++deltas_;

@@ -16,6 +16,7 @@
 // two blobs. Dropping a base drops the frames coded against it.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <set>
 #include <span>
 #include <vector>
@@ -78,7 +79,8 @@ class FrameCache {
   std::vector<Entry> entries_;
   std::set<int> cached_;     // every cached frame
   std::set<int> evictable_;  // cached frames that are not checkpoints
-  std::vector<uint8_t> code_;  // a delta being coded, reused (copied out at its exact size)
+  std::unique_ptr<uint8_t[]> code_;  // a delta being coded, reused (copied out at its exact size)
+  size_t codeCapacity_ = 0;          // bytes at code_
   size_t bytes_ = 0, rawBytes_ = 0, budget_ = 0, evictions_ = 0, deltas_ = 0;
   int interval_ = 16;
 };

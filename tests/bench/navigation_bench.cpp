@@ -8,6 +8,8 @@
 // wall time; the same with _cpu, this thread's CPU time (what to compare on a loaded machine);
 // us_per_actor_frame_keep_cpu, the part of the whole frame after the last agent (the snapshot and
 // storing it in the cache).
+// us_per_actor_frame_kernel, the part of the whole frame spent in the kernel (first touches of fresh
+// memory), and faults_per_frame.
 // Worlds keep the same density whatever the number of actors (the world grows with them).
 // GEPPETTO_BENCH_SMOKE=1 runs only the small sizes for a few frames.
 #include <benchmark/benchmark.h>
@@ -146,6 +148,7 @@ void run(benchmark::State& state, SceneDescription (*make)(int, bool, int)) {
   sim.timeline().add<Probe>("probe_agents_done", Phase::Record, &agentsDone);  // added last: runs last
   for (int f = 0; f < warm; ++f) sim.timeline().goTo(f);
   double nav = 0, total = 0, navCpu = 0, totalCpu = 0, keepCpu = 0;
+  const bench::KernelUse kernel0 = bench::threadKernelUse();
   int64_t frames = 0;
   int f = warm;
   for (auto _ : state) {
@@ -167,6 +170,11 @@ void run(benchmark::State& state, SceneDescription (*make)(int, bool, int)) {
     ++frames;
     state.SetIterationTime(s);
   }
+  const bench::KernelUse kernel1 = bench::threadKernelUse();
+  // The whole frame's kernel part (rusage counts in ticks of the scheduler, so over all frames).
+  state.counters["us_per_actor_frame_kernel"] =
+      frames ? 1e6 * (kernel1.systemSeconds - kernel0.systemSeconds) / static_cast<double>(frames * actors) : 0;
+  state.counters["faults_per_frame"] = frames ? (kernel1.faults - kernel0.faults) / static_cast<double>(frames) : 0;
   state.counters["us_per_actor_frame"] = frames ? 1e6 * nav / static_cast<double>(frames * actors) : 0;
   state.counters["us_per_actor_frame_total"] = frames ? 1e6 * total / static_cast<double>(frames * actors) : 0;
   state.counters["us_per_actor_frame_cpu"] = frames ? 1e6 * navCpu / static_cast<double>(frames * actors) : 0;
