@@ -61,7 +61,7 @@ TEST(AttentionGaze, BeyondTheShoulderThresholdTheShouldersTurnHalfAsFar) {
   EXPECT_NEAR(t.head[59], 60, 0.1);
   EXPECT_NEAR(t.shoulders[59], 30, 0.1);
   for (int f = 0; f < 60; ++f)
-    if (std::abs(t.head[f]) <= 30) EXPECT_EQ(t.shoulders[f], 0.0) << f;
+    if (std::abs(t.head[f]) <= 30) { EXPECT_EQ(t.shoulders[f], 0.0) << f; }
   // To the right (negative yaw) the same, mirrored.
   const Turn r = turnTo(-60);
   EXPECT_NEAR(r.head[59], -60, 0.1);

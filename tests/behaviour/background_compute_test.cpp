@@ -80,7 +80,7 @@ TEST(BackgroundCompute, TheHookSeesTheLookedAtFrameOnceComputedAndRequestedFrame
   {
     auto l = bg.lock();
     for (const auto& s : seen)
-      if (s.first == 40) EXPECT_EQ(s.second, 40) << "the hook runs with the timeline showing its frame";
+      if (s.first == 40) { EXPECT_EQ(s.second, 40) << "the hook runs with the timeline showing its frame"; }
   }
   ASSERT_TRUE(waitUntil([&] { return bg.framesReady() == 120; }));
   bg.request(7);

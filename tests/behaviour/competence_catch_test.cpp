@@ -52,7 +52,7 @@ TEST(CompetenceCatch, AnActorLookingTheOtherWayDoesNotCatchIt) {
   for (const auto& r : d) {
     bool aware = false;
     for (const auto& e : r["actors"]["kim"].value("aware", json::array())) aware |= e == "ball";
-    if (r["frame"].get<int>() < contact) EXPECT_FALSE(aware) << r["frame"];
+    if (r["frame"].get<int>() < contact) { EXPECT_FALSE(aware) << r["frame"]; }
   }
 }
 

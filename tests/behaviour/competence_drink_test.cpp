@@ -113,7 +113,7 @@ TEST(CompetenceDrink, FriendMonitoredCanGlancedHeadStillWhileDrinking) {
   for (size_t f = static_cast<size_t>(end) + 1; f < d.size(); ++f) {
     bool shift = false;
     for (const auto& e : d[f]["events"]) shift |= e["type"] == "attention_shift" && e.value("actor", "") == "anna";
-    if (shift) EXPECT_NE(d[f]["actors"]["anna"].value("look_source", ""), "monitor") << f;
+    if (shift) { EXPECT_NE(d[f]["actors"]["anna"].value("look_source", ""), "monitor") << f; }
   }
 }
 
@@ -207,8 +207,9 @@ TEST(CompetenceDrink, Figure517UndirectedTowardsTheFriendHeadFree) {
       const json& a = r["actors"]["anna"];
       const std::string src = a.value("look_source", "");
       // The competence asks for nothing (peripheral vision may still make its own requests).
-      if (a["focus"].is_object() && a["focus"].value("object", "") == "can1")
+      if (a["focus"].is_object() && a["focus"].value("object", "") == "can1") {
         EXPECT_TRUE(src != "immediate" && src != "monitor") << "frame " << r["frame"] << ": " << src;
+      }
       if (src == "undirected_forward") {
         ++frames;
         const glm::vec3 g = v3(a["gaze_dir"]);

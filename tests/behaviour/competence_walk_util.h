@@ -104,8 +104,9 @@ inline Stand expectStoodAndDrank(const WalkRun& r, int start, float palm = 0.01f
   // The can goes with the hand to the mouth (2.3 s).
   const int mouth = motionFrame(start, 2.3);
   EXPECT_LT(mouth, static_cast<int>(r.dump.size()));
-  if (mouth < static_cast<int>(r.dump.size()))
+  if (mouth < static_cast<int>(r.dump.size())) {
     EXPECT_GT(v3(r.dump[static_cast<size_t>(mouth)]["objects"]["can1"]["position"]).y - v3(r.dump[0]["objects"]["can1"]["position"]).y, 0.2f);
+  }
   return out;
 }
 

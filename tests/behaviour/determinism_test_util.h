@@ -45,13 +45,13 @@ inline void expectCachedAndRecomputedIdentical(Simulation& sim, const FrameRecor
   for (int f : cached) {
     t.goTo(f);
     EXPECT_EQ(stateHash(t.captureState()), r.states[static_cast<size_t>(f)]) << "cached frame " << f;
-    if (!r.dumps.empty()) EXPECT_EQ(sim.frameRecord().dump(), r.dumps[static_cast<size_t>(f)]) << "cached frame " << f;
+    if (!r.dumps.empty()) { EXPECT_EQ(sim.frameRecord().dump(), r.dumps[static_cast<size_t>(f)]) << "cached frame " << f; }
   }
   t.invalidateFrom(from);
   for (int f = from; f < static_cast<int>(r.states.size()); ++f) {
     t.goTo(f);
     ASSERT_EQ(stateHash(t.captureState()), r.states[static_cast<size_t>(f)]) << "recomputed frame " << f;
-    if (!r.dumps.empty()) ASSERT_EQ(sim.frameRecord().dump(), r.dumps[static_cast<size_t>(f)]) << "frame " << f;
+    if (!r.dumps.empty()) { ASSERT_EQ(sim.frameRecord().dump(), r.dumps[static_cast<size_t>(f)]) << "frame " << f; }
   }
 }
 

@@ -308,8 +308,9 @@ TEST(MannequinAgent, HundredActorsPlayingOneClip) {
   const BodyPose& p0 = body<BodyPose>(sim, "a0", "pose");
   const BodyPose& p57 = body<BodyPose>(sim, "a57", "pose");
   for (int j = 0; j < kRoleCount; ++j)
-    if (j != static_cast<int>(Role::LeftEye) && j != static_cast<int>(Role::RightEye))  // eyes: each actor's own gaze
+    if (j != static_cast<int>(Role::LeftEye) && j != static_cast<int>(Role::RightEye)) {  // eyes: each actor's own gaze
       EXPECT_EQ(p0.rotation[static_cast<size_t>(j)], p57.rotation[static_cast<size_t>(j)]) << j;
+    }
   EXPECT_LT(glm::distance(p57.root.translation - p0.root.translation, glm::vec3(14, 0, 10)), 1e-5f);
 }
 

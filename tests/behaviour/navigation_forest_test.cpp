@@ -34,7 +34,7 @@ PresetRuns runPreset(const SceneDescription& scene, double lookForward, int seed
   for (ActorDesc& a : s.actors) a.attention["look_forward"] = lookForward;
   PresetRuns out;
   for (int seed = 1; seed <= seeds; ++seed) {
-    Simulation sim(s, SimulationOptions{.seed = static_cast<uint64_t>(seed)});
+    Simulation sim(s, SimulationOptions{.seed = static_cast<uint64_t>(seed), .sets = {}});
     const auto recs = navtest::run(sim);
     int trees = 0;
     for (const auto& e : navtest::events(recs, "bump"))

@@ -48,7 +48,7 @@ TEST(NavigationScenes, HeadOnBothDeviateWithoutBumpingOverTwentySeeds) {
   SceneDescription s = navtest::sceneFile("nav_head_on.json");
   int bothDeviated = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
-    Simulation sim(s, SimulationOptions{.seed = seed});
+    Simulation sim(s, SimulationOptions{.seed = seed, .sets = {}});
     const auto recs = navtest::run(sim);
     EXPECT_EQ(navtest::bumps(recs), 0) << "seed " << seed;
     float devA = 0, devB = 0;

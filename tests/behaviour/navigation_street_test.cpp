@@ -47,7 +47,7 @@ struct Run {
 };
 
 Run runStreet(const SceneDescription& scene, uint64_t seed) {
-  Simulation sim(scene, SimulationOptions{.seed = seed});
+  Simulation sim(scene, SimulationOptions{.seed = seed, .sets = {}});
   const auto recs = navtest::run(sim, kFrames);
   Run r;
   r.bumps = navtest::bumps(recs);

@@ -203,7 +203,7 @@ TEST(WorldIndex, GridQueriesMatchBruteForce) {
     for (uint32_t i : want) {
       const glm::vec3 d = w.object(i).centre() - p;
       const float len = std::sqrt(d.x * d.x + d.z * d.z);
-      if (len > 1e-3f && (d.x * dir.x + d.z * dir.z) / len > std::cos(glm::radians(44.0f))) EXPECT_TRUE(cone.count(i)) << i;
+      if (len > 1e-3f && (d.x * dir.x + d.z * dir.z) / len > std::cos(glm::radians(44.0f))) { EXPECT_TRUE(cone.count(i)) << i; }
     }
   }
 }

@@ -37,9 +37,10 @@ TEST(WalkFootfalls, StepsAlternateAndMatchTheReferenceCountAndPeriod) {
     for (size_t i = 1; i < r.footfalls.size(); ++i) {
       EXPECT_NE(r.footfalls[i].foot, r.footfalls[i - 1].foot) << "footfall " << i;
       // Interior intervals are steps: within 15 % of the reference step period.
-      if (i + 1 < r.footfalls.size())
+      if (i + 1 < r.footfalls.size()) {
         EXPECT_NEAR(r.footfalls[i].time - r.footfalls[i - 1].time, referenceStepPeriod(wf.name),
                     0.15f * referenceStepPeriod(wf.name));
+      }
     }
     // The planted foot really is the one on the floor: during each foot's detected stance its
     // toe moves back relative to the body (on average), while the swinging foot moves forward.
@@ -95,8 +96,9 @@ TEST(WalkFootfalls, CycleSpeedMatchesTheClipsOwnSpeed) {
     SCOPED_TRACE(wf.name);
     const auto& c = walktest::walkCycle(wf);
     EXPECT_NEAR(c.speed(), c.clipSpeed(), 0.15f * c.clipSpeed());
-    if (!wf.project && wf.referenceSpeed > 0)
+    if (!wf.project && wf.referenceSpeed > 0) {
       EXPECT_NEAR(c.speed(), wf.referenceSpeed * rep.scale, 0.15f * wf.referenceSpeed * rep.scale);
+    }
     EXPECT_GT(c.stepLength(), 0.3f);
     EXPECT_LT(c.stepLength(), 0.9f);
   }

@@ -55,7 +55,7 @@ TEST(WalkStepPlanner, NextFootfallIsOneStepAwayInAStraightLine) {
   while (!end && steps < 100) {
     int it = 0;
     const float tn = nextFootfallParameter(s, t, 0.6f, {}, &it, &end);
-    if (!end) EXPECT_NEAR(glm::length(s.point(tn) - s.point(t)), 0.6f, 0.002f) << "at t " << t;
+    if (!end) { EXPECT_NEAR(glm::length(s.point(tn) - s.point(t)), 0.6f, 0.002f) << "at t " << t; }
     EXPECT_GT(tn, t);
     maxIt = std::max(maxIt, it);
     t = tn;

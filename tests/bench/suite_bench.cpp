@@ -4,14 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <cstdlib>
 
 #include "agents/scene/simulation.h"
 
 namespace gp {
 namespace {
-
-bool smoke() { return std::getenv("GEPPETTO_BENCH_SMOKE") != nullptr; }
 
 SceneDescription street(bool withActors) {
   SceneDescription s = loadScene(std::string(GEPPETTO_SOURCE_DIR) + "/assets/scenes/street.json");
