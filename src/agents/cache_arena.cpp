@@ -13,7 +13,7 @@
 namespace gp {
 namespace {
 
-constexpr size_t kHuge = size_t{2} << 20;  // a transparent huge page on x86-64 and arm64 (4 KB base)
+constexpr size_t kGranule = size_t{2} << 20;  // regions are multiples of this
 
 size_t roundUp(size_t n, size_t to) { return (n + to - 1) / to * to; }
 
@@ -41,7 +41,7 @@ void discard(uint8_t* lo, uint8_t* hi) {
 
 }  // namespace
 
-CacheArena::CacheArena(size_t regionBytes) : regionBytes_(roundUp(regionBytes < kHuge ? kHuge : regionBytes, kHuge)) {}
+CacheArena::CacheArena(size_t regionBytes) : regionBytes_(roundUp(regionBytes < kGranule ? kGranule : regionBytes, kGranule)) {}
 
 CacheArena::~CacheArena() {
   for (auto& r : regions_) {
@@ -55,21 +55,15 @@ CacheArena::~CacheArena() {
 
 CacheArena::Region* CacheArena::newRegion(size_t atLeast) {
   auto r = std::make_unique<Region>();
-  r->size = atLeast > regionBytes_ ? roundUp(atLeast, kHuge) : regionBytes_;
+  r->size = atLeast > regionBytes_ ? roundUp(atLeast, kGranule) : regionBytes_;
 #if defined(__linux__)
-  // Map one huge page more than needed and trim to a 2 MB boundary, so that every 2 MB of the
-  // region can be a huge page.
-  const size_t span = r->size + kHuge;
-  void* m = mmap(nullptr, span, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  // Ordinary pages, not advised for transparent huge pages: on this project's current virtual
+  // machines a huge-page fault at times cost 2.5-3 ms (a 1,000-actor forest frame's store went
+  // from 2.0 to 4.9 us per actor in some runs), while 4 KB faults cost about 1.2 us each, steadily
+  // (docs/performance.md, session 10). An older machine had it the other way round.
+  void* m = mmap(nullptr, r->size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
   if (m == MAP_FAILED) throw std::bad_alloc();
-  auto* raw = static_cast<uint8_t*>(m);
-  auto* base = reinterpret_cast<uint8_t*>(roundUp(reinterpret_cast<uintptr_t>(raw), kHuge));
-  if (base > raw) munmap(raw, static_cast<size_t>(base - raw));
-  if (raw + span > base + r->size) munmap(base + r->size, static_cast<size_t>(raw + span - (base + r->size)));
-#if defined(MADV_HUGEPAGE)
-  madvise(base, r->size, MADV_HUGEPAGE);  // advice only: without huge pages it works as before
-#endif
-  r->base = base;
+  r->base = static_cast<uint8_t*>(m);
 #else
   r->base = static_cast<uint8_t*>(std::malloc(r->size));
   if (!r->base) throw std::bad_alloc();

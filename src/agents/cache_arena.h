@@ -1,11 +1,10 @@
 #pragma once
 // CacheArena: the memory the frame cache keeps its frames in. A computed frame is stored once and
 // kept for long, so the cache grows by a frame's bytes every frame (about 1 MB at 1,000 actors).
-// Taken from the C allocator, that memory is fresh pages each time, and on this project's virtual
-// machines first touching a 4 KB page costs 10-20 us: 3-4 ms of a 1,000-actor frame went on it.
-// The arena hands out spans of large mappings advised for transparent huge pages (one fault per
-// 2 MB where the kernel can give one), and hands the whole pages of a freed span back to the
-// system at once, so the memory held follows what the cache holds however the frames it evicts are
+// Fresh memory is what costs (first touching a page is a fault, and on this project's virtual
+// machines one of 1-20 us). The arena hands out spans of large mappings, keeps freed spans' pages
+// for reuse, and hands the whole pages of freed spans back to the system at once when too many lie
+// free, so the memory held follows what the cache holds however the frames it evicts are
 // scattered. Spans are 16-byte aligned; freed spans are merged with free neighbours and reused
 // best fit, their pages kept for that until more than `keep` bytes lie free (the cache's steady
 // state under a budget frees a frame's bytes and takes as many again every frame: handing them back
@@ -23,7 +22,7 @@ namespace gp {
 class CacheArena {
  public:
   // regionBytes: the size of each mapping (rounded up to 2 MB; a larger request gets a mapping of
-  // its own size).
+  // its own size, rounded likewise).
   explicit CacheArena(size_t regionBytes = size_t{64} << 20);
   // keepBytes: freed bytes kept mapped for reuse before every free page is handed back (and
   // empty mappings unmapped); 0 hands them back at every release.
