@@ -141,8 +141,9 @@ struct Split {
 };
 
 // Where a segment of ln bytes coded against a base segment of la bytes (ln != la) changes from
-// lining up with the base's start to lining up with its end: the head, a multiple of 8 within the
-// range where head + tail == ln, after which the fewest bytes differ. Cost(head) = bytes of
+// lining up with the base's start to lining up with its end: the head (the least possible, or a
+// multiple of 8 up to the most possible, with head + tail == ln) that leaves the fewest bytes
+// differing. Cost(head) = bytes of
 // [0, head) differing from the base's start + bytes of [head, ln) differing from its end; one pass
 // over the words keeps the running difference of the two alignments' counts.
 Split chooseSplit(const uint8_t* nw, size_t ln, const uint8_t* base, size_t la) {
