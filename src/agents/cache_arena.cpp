@@ -59,7 +59,7 @@ CacheArena::Region* CacheArena::newRegion(size_t atLeast) {
 #if defined(__linux__)
   // Ordinary pages, not advised for transparent huge pages: on this project's current virtual
   // machines a huge-page fault at times cost 2.5-3 ms (a 1,000-actor forest frame's store went
-  // from 2.0 to 4.9 us per actor in some runs), while 4 KB faults cost about 1.2 us each, steadily
+  // from 2.0 to 4.9 us per actor in some runs), while 4 KB faults cost about 1-1.5 us each, steadily
   // (docs/performance.md, session 10). An older machine had it the other way round.
   void* m = mmap(nullptr, r->size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
   if (m == MAP_FAILED) throw std::bad_alloc();
