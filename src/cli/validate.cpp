@@ -1,11 +1,14 @@
 // geppetto validate SCENE [--strict]
 // Checks a scene file without running it: the same checks loadScene makes (exit 1 with the one-line
 // error), plus a note for each asset file (mesh, motion, competence) that cannot be found, which
-// is an error with --strict. The files themselves are read by whatever uses them, not here.
+// is an error with --strict. Each competence that is found is read, and the invocation's parameter
+// and contact names are checked against it as building the scene would (a misspelt slider name
+// is an error); meshes and motions are read by whatever uses them, not here.
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
+#include "agents/competence/competence_agent.h"
 #include "cli/commands.h"
 #include "comms/error.h"
 #include "world/scene_file.h"
@@ -42,6 +45,17 @@ int validate(const ValidateArgs& a) {
               << "' not found (looked beside the scene and in the repository)\n";
   }
   if (a.strict && missing) return kBadInput;
+  for (size_t i = 0; i < s.actors.size(); ++i)
+    for (size_t j = 0; j < s.actors[i].competences.size(); ++j) {
+      const CompetenceInvocationDesc& d = s.actors[i].competences[j];
+      std::error_code ec;
+      if (!std::filesystem::exists(resolveAssetPath(s, d.file), ec)) continue;  // noted above
+      try {
+        checkInvocation(s, d, "actors[" + std::to_string(i) + "].competences[" + std::to_string(j) + "]");
+      } catch (const Error& e) {
+        throw Error(a.scene + ": " + e.what());
+      }
+    }
   std::cout << a.scene << ": ok: " << s.objects.size() << " objects, " << s.actors.size() << " actors, "
             << s.cameras.size() << " cameras, " << s.frames << " frames at " << s.fps << " fps\n";
   return kOk;

@@ -115,6 +115,39 @@ TEST_F(Cli, ABadValueNamesTheFileAndTheJsonPath) {
   EXPECT_NE(v.err.find("command: geppetto validate"), std::string::npos) << v.err;
 }
 
+// A competence invocation's parameter, period and contact names are checked against the competence
+// file by validate, as building the scene checks them: a misspelt slider name is the same one-line
+// error from validate and simulate, naming the JSON path.
+TEST_F(Cli, ValidateChecksACompetenceInvocationsNamesAgainstItsFile) {
+  auto scene = [&](const std::string& name, const std::string& invocation) {
+    return write(name, R"({"format": "geppetto-scene/1", "frames": 10,
+      "objects": [{"id": "can1", "shape": {"box": [0.07, 0.12, 0.07]}, "position": [0.2, 0.9, 0.4]}],
+      "actors": [{"id": "anna", "competences": [)" + invocation + "]}]}");
+  };
+  const std::string good = scene("good.json", R"({"file": "motions/competences/drink.json", "contacts": {"can": "can1"},
+                                                  "params": {"drink": {"head_still": 1}}})");
+  const Result ok = run("validate '" + good + "'");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  struct Case {
+    const char* invocation;
+    const char* path;
+  };
+  for (const Case c : {Case{R"({"file": "motions/competences/drink.json", "params": {"drink": {"head_stil": 1}}})",
+                            "actors[0].competences[0].params.drink.head_stil: "},
+                       Case{R"({"file": "motions/competences/drink.json", "params": {"drnk": {"head_still": 1}}})",
+                            "actors[0].competences[0].params.drnk: "},
+                       Case{R"({"file": "motions/competences/drink.json", "contacts": {"cup": "can1"}})",
+                            "actors[0].competences[0].contacts.cup: "}}) {
+    const std::string bad = scene("bad.json", c.invocation);
+    for (const std::string sub : {"validate", "simulate"}) {
+      const Result r = run(sub + " '" + bad + "'" + (sub == "simulate" ? " --dump -" : ""));
+      EXPECT_EQ(r.status, 1) << sub << " " << c.path << "\n" << r.err;
+      ASSERT_EQ(r.errLines().size(), 1u) << r.err;
+      EXPECT_NE(r.err.find(bad + ": " + c.path), std::string::npos) << sub << "\n" << r.err;
+    }
+  }
+}
+
 TEST_F(Cli, AJsonSyntaxErrorNamesTheLineAndColumn) {
   const std::string scene = write("syntax.json", "{\"format\": \"geppetto-scene/1\",\n  \"frames\": 10,,\n}\n");
   const Result r = run("validate '" + scene + "'");

@@ -1,6 +1,7 @@
 #include "agents/competence/competence_agent.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -96,6 +97,20 @@ const char* competencePhaseName(int32_t phase) {
   }
 }
 
+CheckedInvocation checkInvocation(const SceneDescription& scene, const CompetenceInvocationDesc& d, const std::string& where) {
+  CheckedInvocation out;
+  try {
+    out.prep = loadPreparedCompetence(resolveAssetPath(scene, d.file));
+  } catch (const Error& e) {
+    throw Error(where + ".file: " + e.what());
+  }
+  const Competence& c = out.prep->competence;
+  out.params = UserParams(c, d, where, d.file);
+  for (const auto& [name, arg] : d.contacts)
+    if (c.contactIndex(name) < 0) throw Error(where + ".contacts." + name + ": the competence " + d.file + " has no contact of that name");
+  return out;
+}
+
 CompetenceAgent::CompetenceAgent(Actor& actor, World& world, EventLog& log, const SceneDescription& scene, const ActorDesc& desc)
     : Agent("competence." + actor.id()),
       actor_(actor),
@@ -114,18 +129,15 @@ CompetenceAgent::CompetenceAgent(Actor& actor, World& world, EventLog& log, cons
     const CompetenceInvocationDesc& d = desc.competences[i];
     const std::string where = "actors[" + std::to_string(actorIndex) + "].competences[" + std::to_string(i) + "]";
     Invocation inv;
-    try {
-      inv.prep = loadPreparedCompetence(resolveAssetPath(scene, d.file));
-    } catch (const Error& e) {
-      throw Error(where + ".file: " + e.what());
-    }
+    CheckedInvocation checked = checkInvocation(scene, d, where);
+    inv.prep = std::move(checked.prep);
+    inv.params = std::move(checked.params);
     inv.frame = secondsToFrame(d.time, fps);
     const Competence& c = inv.prep->competence;
-    inv.params = UserParams(c, d, where, d.file);
     inv.args.resize(c.contacts.size());
     for (const auto& [name, arg] : d.contacts) {
       const int k = c.contactIndex(name);
-      if (k < 0) throw Error(where + ".contacts." + name + ": the competence " + d.file + " has no contact of that name");
+      assert(k >= 0 && "checkInvocation checked the contact names");
       Arg& a = inv.args[static_cast<size_t>(k)];
       if (auto* id = std::get_if<std::string>(&arg)) {
         const PhysicalObject* o = world.find(*id);

@@ -57,6 +57,16 @@ struct PreparedCompetence {
 // Thread-safe; throws gp::Error naming the file.
 std::shared_ptr<const PreparedCompetence> loadPreparedCompetence(const std::string& path);
 
+// One invocation's competence, loaded, with the user's parameter values checked and tabled and its
+// contact names checked against the competence: what building the scene checks of an invocation
+// (the CompetenceAgent and `geppetto validate` both call it). Throws gp::Error naming the
+// invocation's JSON path `where` (e.g. "actors[0].competences[1]") and what is wrong.
+struct CheckedInvocation {
+  std::shared_ptr<const PreparedCompetence> prep;
+  UserParams params;
+};
+CheckedInvocation checkInvocation(const SceneDescription& scene, const CompetenceInvocationDesc& d, const std::string& where);
+
 inline constexpr size_t kMaxHandledContacts = 16;  // HandleAction handles the first 16 contacts
 inline constexpr float kReach = 0.5f;              // m, a contact this far from its original place is walked to
 
