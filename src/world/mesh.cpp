@@ -384,12 +384,12 @@ void readOff(const std::string& path, const std::string& text, TriMesh& m) {
   }
 }
 
-// Checks a PLY header before OpenMesh reads the file: the known format lines only, element counts
+// Checks a PLY file (its header, and an ASCII body) before OpenMesh reads it: the known format lines only, element counts
 // the file can hold, a bounded number of elements and properties. An ASCII body is checked against
 // the header too (every value a finite number, every list count a whole number the rest of the file
 // can hold): OpenMesh's ASCII reader never returns from some malformed bodies (a face line with a
 // stray '-' in a number was found by fuzzing).
-void checkPlyHeader(const std::string& path, const std::string& text) {
+void checkPlyBeforeOpenMesh(const std::string& path, const std::string& text) {
   LineReader r{path, text};
   std::string_view line;
   if (!r.next(line) || words(line) != std::vector<std::string_view>{"ply"}) r.fail("a PLY file starts with the line 'ply'");
@@ -479,7 +479,7 @@ MeshPtr loadMesh(const std::string& path) {
     else readOff(path, text, m);
     return flatten(m, path);
   }
-  checkPlyHeader(path, readAll(path));
+  checkPlyBeforeOpenMesh(path, readAll(path));
   OpenMesh::IO::Options opt;
   if (!OpenMesh::IO::read_mesh(m, path, opt)) throw Error(path + ": the mesh file cannot be read as " + ext.substr(1));
   if (m.n_faces() > kMaxTriangles) throw Error(path + ": more than 20,000,000 triangles");
