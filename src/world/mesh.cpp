@@ -384,10 +384,10 @@ void readOff(const std::string& path, const std::string& text, TriMesh& m) {
   }
 }
 
-// Checks a PLY file (its header, and an ASCII body) before OpenMesh reads it: the known format lines only, element counts
-// the file can hold, a bounded number of elements and properties. An ASCII body is checked against
-// the header too (every value a finite number, every list count a whole number the rest of the file
-// can hold): OpenMesh's ASCII reader never returns from some malformed bodies (a face line with a
+// Checks a PLY file before OpenMesh reads it. The header: the known format lines only, element
+// counts the file can hold, a bounded number of elements and properties. An ASCII body against the
+// header (every value a finite number, every list count a whole number the rest of the file can
+// hold): OpenMesh's ASCII reader never returns from some malformed bodies (a face line with a
 // stray '-' in a number was found by fuzzing).
 void checkPlyBeforeOpenMesh(const std::string& path, const std::string& text) {
   LineReader r{path, text};
