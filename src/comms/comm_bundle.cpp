@@ -88,7 +88,7 @@ CommBase& CommBundle::comm(std::string_view path) const {
     known = b->path_;
     rest = rest.substr(dot + 1);
   }
-  std::string msg = "no comm '" + std::string(path) + "'";
+  std::string msg = "no comm '" + join(std::string(path)) + "'";
   if (!known.empty()) msg += " (bundle '" + known + "' exists";
   std::string names;
   for (const auto& n : b->commOrder_) names += (names.empty() ? "" : ", ") + n;
@@ -98,8 +98,43 @@ CommBase& CommBundle::comm(std::string_view path) const {
   throw Error(msg);
 }
 
+void CommBundle::collect(std::string_view path, std::vector<CommBase*>& out) const {
+  // The first segment that is exactly '*'.
+  constexpr size_t npos = std::string_view::npos;
+  size_t star = npos;
+  for (size_t at = 0;;) {
+    const size_t dot = path.find('.', at);
+    if (path.substr(at, dot == npos ? npos : dot - at) == "*") {
+      star = at;
+      break;
+    }
+    if (dot == npos) break;
+    at = dot + 1;
+  }
+  if (star == npos) {
+    out.push_back(&comm(path));
+    return;
+  }
+  if (star + 1 >= path.size()) throw Error("'" + std::string(path) + "': '*' stands for a bundle, so a comm name must follow it");
+  const std::string_view prefix = star == 0 ? std::string_view{} : path.substr(0, star - 1);
+  const std::string_view rest = path.substr(star + 2);
+  const CommBundle* b = this;
+  for (std::string_view left = prefix; !left.empty();) {
+    const size_t dot = left.find('.');
+    const std::string_view name = left.substr(0, dot);
+    b = b->findChild(name);
+    if (!b) throw Error("'" + std::string(path) + "': no bundle '" + join(std::string(prefix)) + "'");
+    left = dot == std::string_view::npos ? std::string_view{} : left.substr(dot + 1);
+  }
+  if (b->childOrder_.empty()) throw Error("'" + std::string(path) + "': bundle '" + b->path_ + "' has no bundles for '*' to stand for");
+  for (const auto& n : b->childOrder_) b->children_.find(n)->second->collect(rest, out);
+}
+
 void CommBundle::setFromText(std::string_view path, const std::string& text, int frame) {
-  comm(path).setFromText(text, frame);
+  // Every comm the path names is found before any is set, so a misspelt name changes nothing.
+  std::vector<CommBase*> targets;
+  collect(path, targets);
+  for (CommBase* c : targets) c->setFromText(text, frame);
 }
 
 void CommBundle::forEach(const std::function<void(CommBase&)>& fn) const {

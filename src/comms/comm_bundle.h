@@ -61,8 +61,13 @@ class CommBundle {
     return static_cast<Comm<T>&>(c);
   }
 
-  // Sets a comm from text (`--set PATH=VALUE`): JSON syntax, or a bare word for string comms.
+  // Sets a comm from text (`--set PATH=VALUE`): JSON syntax, or a bare word for string comms. A
+  // path segment '*' stands for every child bundle at that place, in creation order
+  // (`actors.*.walking.crowd_steering`): every comm it names must exist, and all are found before
+  // any is set; a value one of them refuses (its type or range) throws with the ones before it set.
   void setFromText(std::string_view path, const std::string& text, int frame);
+  // The comms a path names, '*' expanded as above (gp::Error naming the path when one is missing).
+  void collect(std::string_view path, std::vector<CommBase*>& out) const;
 
   // Every comm below this bundle, depth first, in creation order (for listings and sliders).
   void forEach(const std::function<void(CommBase&)>& fn) const;

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #ifndef GEPPETTO_BINARY
 #error "GEPPETTO_BINARY (the path of the geppetto executable) must be defined by CMake"
 #endif
@@ -146,6 +148,37 @@ TEST_F(Cli, ValidateChecksACompetenceInvocationsNamesAgainstItsFile) {
       EXPECT_NE(r.err.find(bad + ": " + c.path), std::string::npos) << sub << "\n" << r.err;
     }
   }
+}
+
+// `--set` with a '*' segment sets a parameter of every actor at once: both walkers of a head-on
+// scene go half as far in 60 frames at speed_modifier 0.5; a misspelt name after the '*' is bad
+// input naming the first actor's full path.
+TEST_F(Cli, SetWithAStarReachesEveryActor) {
+  const std::string scene = write("two.json", R"({"format": "geppetto-scene/1", "frames": 60, "seed": 1,
+    "actors": [{"id": "anna", "position": [0, 0, 0], "destinations": [[0, 0, 14]]},
+               {"id": "bob", "position": [3, 0, 14], "yaw": 180, "destinations": [[3, 0, 0]]}]})");
+  // How far each walker got along z by the last frame (the dump's last line).
+  auto travelled = [&](const std::string& extra) {
+    const Result r = run("simulate '" + scene + "' --dump -" + extra);
+    EXPECT_EQ(r.status, 0) << r.err;
+    const size_t end = r.out.find_last_not_of('\n');
+    const size_t start = end == std::string::npos ? std::string::npos : r.out.rfind('\n', end);
+    if (end == std::string::npos) return std::vector<double>{};
+    const auto last = nlohmann::json::parse(r.out.substr(start == std::string::npos ? 0 : start + 1, std::string::npos));
+    return std::vector<double>{std::abs(last["actors"]["anna"]["root"][2].get<double>() - 0.0),
+                               std::abs(last["actors"]["bob"]["root"][2].get<double>() - 14.0)};
+  };
+  const auto plain = travelled(""), slow = travelled(" --set 'actors.*.walking.speed_modifier=0.5'");
+  ASSERT_EQ(plain.size(), 2u);
+  ASSERT_EQ(slow.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_GT(plain[i], 1.0) << i;
+    EXPECT_LT(slow[i], 0.6 * plain[i]) << i;
+  }
+  const Result bad = run("simulate '" + scene + "' --dump - --set 'actors.*.walking.speed_modifer=0.5'");
+  EXPECT_EQ(bad.status, 1);
+  ASSERT_EQ(bad.errLines().size(), 1u) << bad.err;
+  EXPECT_NE(bad.err.find("no comm 'actors.anna.walking.speed_modifer'"), std::string::npos) << bad.err;
 }
 
 TEST_F(Cli, AJsonSyntaxErrorNamesTheLineAndColumn) {

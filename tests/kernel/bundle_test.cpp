@@ -34,6 +34,33 @@ TEST_F(Fixture, SetFromTextForEachKind) {
   EXPECT_EQ(mode.get(), "run");
 }
 
+// '*' stands for every child bundle at its place: one --set reaches a parameter of every actor. A
+// path that one of them lacks names it and sets none; a '*' with nothing after it, or over a bundle
+// without children, is an error.
+TEST_F(Fixture, AStarSegmentSetsTheCommInEveryChildBundle) {
+  Comm<double>& bobLook = t.root().child("actors").child("bob").child("attention").addConst<double>(
+      "look_forward", 0.5, {"probability of looking forward [0,1]", 0.0, 1.0});
+  t.root().setFromText("actors.*.attention.look_forward", "0.25", 0);
+  EXPECT_EQ(lookForward.get(), 0.25);
+  EXPECT_EQ(bobLook.get(), 0.25);
+  std::vector<CommBase*> found;
+  t.root().collect("actors.*.attention.look_forward", found);
+  EXPECT_EQ(found, (std::vector<CommBase*>{&lookForward, &bobLook}));  // in creation order
+  found.clear();
+  EXPECT_THROW(t.root().collect("*.bin.position", found), Error);  // '*' first: actors has no bin
+  // A comm only anna has: bob's absence is named, and anna's value is left alone.
+  try {
+    t.root().setFromText("actors.*.mode", "run", 0);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mode"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(mode.get(), "walk");
+  EXPECT_THROW(t.root().setFromText("actors.*", "1", 0), Error);
+  EXPECT_THROW(t.root().setFromText("actors.anna.attention.*.x", "1", 0), Error);  // no child bundles
+  EXPECT_THROW(t.root().setFromText("nothing.*.x", "1", 0), Error);
+}
+
 TEST_F(Fixture, TypeMismatchNamesThePathAndChangesNothing) {
   t.goTo(99);
   try {
