@@ -458,13 +458,7 @@ void NavigationAgent::applyRequest(const WalkRequest& r, const FrameContext&) {
   }
   pts.push_back(goal);
   own.push_back(-1);
-  // A new path: what was being avoided on the old one no longer applies.
-  for (const Threat& t : threats_) sendRequest(AttentionRequest::Purge, t.object, false);
-  threats_.clear();
-  savedRoute_.clear();
-  savedOwners_.clear();
-  stoppedFor_ = speedingFor_ = -1;
-  stoppedAt_ = shuffleUntil_ = -1;
+  dropAvoidance();  // a new path: what was being avoided on the old one no longer applies
   setRoute(pts, own);
   planRoute();
   arrived_ = 0;
@@ -1292,6 +1286,17 @@ void NavigationAgent::leaveCrowd() {
   setRoute(pts, own);
 }
 
+// Forgets the threats being avoided (their monitor requests purged), a route saved while stopped
+// for one, and the stop, speed-up and shuffle under way.
+void NavigationAgent::dropAvoidance() {
+  for (const Threat& t : threats_) sendRequest(AttentionRequest::Purge, t.object, false);
+  threats_.clear();
+  savedRoute_.clear();
+  savedOwners_.clear();
+  stoppedFor_ = speedingFor_ = -1;
+  stoppedAt_ = shuffleUntil_ = -1;
+}
+
 void NavigationAgent::dropCrowd() {
   crowd_ = crowdStopped_ = 0;
   crowdCalm_ = -1;
@@ -1527,12 +1532,7 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
     // Put there: standing, nothing to walk to or avoid (a request in the same frame still applies).
     const glm::vec2 at = xz(places_.back());
     places_.clear();
-    for (const Threat& t : threats_) sendRequest(AttentionRequest::Purge, t.object, false);
-    threats_.clear();
-    savedRoute_.clear();
-    savedOwners_.clear();
-    stoppedFor_ = speedingFor_ = -1;
-    stoppedAt_ = shuffleUntil_ = -1;
+    dropAvoidance();
     dropCrowd();
     walker_.start(PlanarFrame{at, walker_.body().yaw});
     setRoute({}, {});

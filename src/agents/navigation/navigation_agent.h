@@ -186,6 +186,7 @@ class NavigationAgent final : public Agent {
                  std::vector<int32_t>& own) const;
   void knownBodies(const Params& p, glm::vec2 at, float range);
   float plainWalkSpeed(const Params& p) const;
+  void dropAvoidance();
   void dropCrowd();
   void enterCrowd(const FrameContext& ctx);
   void leaveCrowd();
