@@ -1262,16 +1262,8 @@ void NavigationAgent::planWayOn(const std::vector<glm::vec2>& d, const std::vect
 }
 
 void NavigationAgent::enterCrowd(const FrameContext& ctx) {
-  for (const Threat& t : threats_) sendRequest(AttentionRequest::Purge, t.object, false);
-  threats_.clear();
-  if (stoppedFor_ >= 0) {
-    setRoute(savedRoute_, savedOwners_);
-    stoppedFor_ = -1;
-    savedRoute_.clear();
-    savedOwners_.clear();
-  }
-  speedingFor_ = -1;
-  stoppedAt_ = shuffleUntil_ = -1;
+  if (stoppedFor_ >= 0) setRoute(savedRoute_, savedOwners_);  // the way on it had stopped on
+  dropAvoidance();
   crowd_ = 1;
   crowdStopped_ = 0;
   crowdNext_ = static_cast<float>(ctx.time);
@@ -1298,8 +1290,14 @@ void NavigationAgent::dropAvoidance() {
 }
 
 void NavigationAgent::dropCrowd() {
-  crowd_ = crowdStopped_ = 0;
+  crowd_ = 0;
   crowdCalm_ = -1;
+  clearCrowdStop();
+}
+
+// Crowd steering walks on: no longer standing, nor keeping the route it stood on.
+void NavigationAgent::clearCrowdStop() {
+  crowdStopped_ = 0;
   crowdRoute_.clear();
   crowdOwners_.clear();
 }
@@ -1337,9 +1335,7 @@ bool NavigationAgent::crowdSteer(const Params& p, const FrameContext& ctx) {
   std::vector<int32_t> own;
   crowdWayOn(pts, own);
   if (pts.empty()) {
-    crowdStopped_ = 0;  // nothing to walk to: it stands (arrived)
-    crowdRoute_.clear();
-    crowdOwners_.clear();
+    clearCrowdStop();  // nothing to walk to: it stands (arrived)
     return true;
   }
   const glm::vec2 at = walker_.body().p;
@@ -1359,9 +1355,7 @@ bool NavigationAgent::crowdSteer(const Params& p, const FrameContext& ctx) {
     }
     return true;
   }
-  crowdStopped_ = 0;
-  crowdRoute_.clear();
-  crowdOwners_.clear();
+  clearCrowdStop();
   const float ahead = std::max(1.0f, speed * kCrowdAhead);
   if (std::fabs(c.angle) > 1e-4f || dist > ahead) {
     pts.insert(pts.begin(), at + c.heading * std::min(ahead, std::max(dist, 1.0f)));
@@ -1547,9 +1541,7 @@ void NavigationAgent::advanceFrame(const FrameContext& ctx) {
     applyRequest(r, ctx);
     if (crowd_) {
       // The request's route is the way on now: chosen afresh against the crowd this frame.
-      crowdStopped_ = 0;
-      crowdRoute_.clear();
-      crowdOwners_.clear();
+      clearCrowdStop();
       crowdNext_ = 0;
     }
   }

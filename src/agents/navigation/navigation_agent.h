@@ -188,6 +188,7 @@ class NavigationAgent final : public Agent {
   float plainWalkSpeed(const Params& p) const;
   void dropAvoidance();
   void dropCrowd();
+  void clearCrowdStop();
   void enterCrowd(const FrameContext& ctx);
   void leaveCrowd();
   float clearsPathIn(const PhysicalObject& o, const Params& p) const;
